@@ -3,9 +3,9 @@
 LLVM tunes AVX-512 hosts (Skylake-X and later) with ``prefer-256-bit``: loops
 vectorise over 4 doubles although the registers hold 8.  The lane loops of the
 ensemble engine are elementwise IEEE operations (no reductions, no fast-math,
-no contraction into FMA), so the vector width changes the speed only, never a
-bit of the result: measured on the project's AVX-512 Xeon, the Kasdin SRK4
-kernel runs about 20 % faster with 512-bit vectors.
+no implicit contraction; FMA only where the source calls
+:func:`bridgesim.fastmath.fma`), so the vector width changes the speed only, never a
+bit of the result: measured on the project's AVX-512 Xeon, the Kasdin SRK4 kernel runs about 20 % faster with 512-bit vectors.
 
 The setting is process-wide and must precede numba's first ``@njit`` decoration
 (which creates the code generator), so :func:`prefer_full_width` is called at the

@@ -35,7 +35,7 @@ from llvmlite import ir
 from numba import njit, types
 from numba.extending import intrinsic
 
-from bridgesim.fastmath import sin_cos_kernel
+from bridgesim.fastmath import fma, sin_cos_kernel
 
 _U = np.uint64
 _GOLDEN = _U(0x9E3779B97F4A7C15)
@@ -146,14 +146,9 @@ def fast_log_unit(u: float) -> float:
         e = e + 1
     s = (m - 1.0) / (m + 1.0)
     s2 = s * s
-    p = 1.0 / 13.0
-    p = 1.0 / 11.0 + s2 * p
-    p = 1.0 / 9.0 + s2 * p
-    p = 1.0 / 7.0 + s2 * p
-    p = 1.0 / 5.0 + s2 * p
-    p = 1.0 / 3.0 + s2 * p
+    p = fma(s2, fma(s2, fma(s2, fma(s2, fma(s2, 1.0 / 13.0, 1.0 / 11.0), 1.0 / 9.0), 1.0 / 7.0), 1.0 / 5.0), 1.0 / 3.0)
     ef = float(e)
-    return ef * _LN2_HI + (2.0 * s + (2.0 * s * s2 * p + ef * _LN2_LO))
+    return fma(ef, _LN2_HI, 2.0 * s + fma(2.0 * s * s2, p, ef * _LN2_LO))
 
 
 @njit(cache=True, error_model="numpy", inline="always")

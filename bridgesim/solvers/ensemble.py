@@ -66,6 +66,7 @@ from typing import Literal
 import numpy as np
 from numba import njit, prange, types
 
+from bridgesim.fastmath import fma
 from bridgesim.solvers._rng import normal_pair, seed_lanes
 
 __all__ = [
@@ -229,7 +230,7 @@ def _make_kernel_py(dep_token: int):
     numba's disk cache keys a function on its own bytecode, its source file's
     time stamp and the values of its closure variables, but not on the helpers
     it inlines from other modules.  ``dep_token`` (a hash of the helper
-    module ``_rng.py``) is such a closure variable, so editing the helpers
+    modules ``_rng.py`` and ``fastmath.py``) is such a closure variable, so editing the helpers
     invalidates the cached kernel instead of silently reusing stale code.
     """
 
@@ -322,7 +323,8 @@ def _make_kernel_py(dep_token: int):
                 tk = t0 + k * dt
                 # K_i = dt F_i + Z_i with F_i = f(stage input) written by rhs and
                 # Z_i = g sqrt(q_i dt) r_i on the noisy components only; dt is folded
-                # into the combination coefficients so no pass rescales F_i.  The 4
+                # into the combination coefficients so no pass rescales F_i, and each
+                # combination is a chain of fused multiply-adds (one rounding each).  The 4
                 # standard normals per noisy component are two Box-Muller pairs (Eq. (53)),
                 # drawn straight into Z (one pass over the lanes per pair).
                 for i in range(m):
@@ -341,39 +343,38 @@ def _make_kernel_py(dep_token: int):
                 # stage 2
                 for j in range(n):
                     for l in range(B):
-                        yin[j, l] = y[j, l] + d10 * F0[j, l]
+                        yin[j, l] = fma(d10, F0[j, l], y[j, l])
                 for i in range(m):
                     j = noise_comp[i]
                     for l in range(B):
-                        yin[j, l] += a10 * Z[4 * i, l]
+                        yin[j, l] = fma(a10, Z[4 * i, l], yin[j, l])
                 rhs(tk + c[1] * dt, yin, p, F1)
                 # stage 3
                 for j in range(n):
                     for l in range(B):
-                        yin[j, l] = y[j, l] + d20 * F0[j, l] + d21 * F1[j, l]
+                        yin[j, l] = fma(d21, F1[j, l], fma(d20, F0[j, l], y[j, l]))
                 for i in range(m):
                     j = noise_comp[i]
                     for l in range(B):
-                        yin[j, l] += a20 * Z[4 * i, l] + a21 * Z[4 * i + 1, l]
+                        yin[j, l] = fma(a21, Z[4 * i + 1, l], fma(a20, Z[4 * i, l], yin[j, l]))
                 rhs(tk + c[2] * dt, yin, p, F2)
                 # stage 4
                 for j in range(n):
                     for l in range(B):
-                        yin[j, l] = y[j, l] + d30 * F0[j, l] + d31 * F1[j, l] + d32 * F2[j, l]
+                        yin[j, l] = fma(d32, F2[j, l], fma(d31, F1[j, l], fma(d30, F0[j, l], y[j, l])))
                 for i in range(m):
                     j = noise_comp[i]
                     for l in range(B):
-                        yin[j, l] += a30 * Z[4 * i, l] + a31 * Z[4 * i + 1, l] + a32 * Z[4 * i + 2, l]
+                        yin[j, l] = fma(a32, Z[4 * i + 2, l], fma(a31, Z[4 * i + 1, l], fma(a30, Z[4 * i, l], yin[j, l])))
                 rhs(tk + c[3] * dt, yin, p, F3)
                 for j in range(n):
                     for l in range(B):
-                        y[j, l] += dw0 * F0[j, l] + dw1 * F1[j, l] + dw2 * F2[j, l] + dw3 * F3[j, l]
+                        y[j, l] = fma(dw3, F3[j, l], fma(dw2, F2[j, l], fma(dw1, F1[j, l], fma(dw0, F0[j, l], y[j, l]))))
                 for i in range(m):
                     j = noise_comp[i]
                     for l in range(B):
-                        y[j, l] += (
-                            w0 * Z[4 * i, l] + w1 * Z[4 * i + 1, l] + w2 * Z[4 * i + 2, l] + w3 * Z[4 * i + 3, l]
-                        )
+                        y[j, l] = fma(w3, Z[4 * i + 3, l], fma(w2, Z[4 * i + 2, l], fma(w1, Z[4 * i + 1, l],
+                                                                                       fma(w0, Z[4 * i, l], y[j, l]))))
                 kk = k + 1
                 # Escape: a lane leaving |y_ec| <= thr (or turning NaN) has its state
                 # stored and is reset to its y0, so it keeps computing harmless finite
@@ -434,10 +435,14 @@ def _get_kernel():
     """Compile (or load from numba's disk cache) the kernel on first use."""
     global _KERNEL
     if _KERNEL is None:
+        import bridgesim.fastmath as _fastmath_mod
         import bridgesim.solvers._rng as _rng_mod
 
-        with open(_rng_mod.__file__, "rb") as fh:
-            token = int.from_bytes(hashlib.sha256(fh.read()).digest()[:7], "little")
+        h = hashlib.sha256()
+        for mod in (_rng_mod, _fastmath_mod):
+            with open(mod.__file__, "rb") as fh:
+                h.update(fh.read())
+        token = int.from_bytes(h.digest()[:7], "little")
         _KERNEL = njit(_KERNEL_SIG, parallel=True, cache=True, error_model="numpy")(
             _make_kernel_py(token)
         )
