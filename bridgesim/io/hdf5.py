@@ -108,22 +108,26 @@ class StoredRunError(ValueError):
 
 
 @contextlib.contextmanager
-def _quiet_finalisers() -> Iterator[None]:
+def _quiet_finalisers() -> Iterator[list[bool]]:
     """Silence finalisers of objects a damaged file left half-built.
 
     h5netcdf's ``File`` whose constructor fails on a bit-flipped header prints an
     "Exception ignored in ... close" traceback when collected; the error itself is
-    reported by :func:`read_result`.
+    reported by :func:`read_result`.  The caller appends to the yielded list when a
+    read failed: only then is there anything half-built to collect (a full
+    ``gc.collect`` per successful read made combining a sweep's runs 2x slower).
     """
     import gc
     import sys
 
     previous = sys.unraisablehook
     sys.unraisablehook = lambda unraisable: None
+    failed: list[bool] = []
     try:
-        yield
+        yield failed
     finally:
-        gc.collect()
+        if failed:
+            gc.collect()
         sys.unraisablehook = previous
 
 
@@ -151,7 +155,7 @@ def read_result(path: str | Path, *, foreign_ok: bool = True) -> StoredRun:
     coords: dict[str, Variable] = {}
     variables: dict[str, Variable] = {}
     error: StoredRunError | None = None
-    with _quiet_finalisers():  # the error is raised outside, once the half-built objects are collected
+    with _quiet_finalisers() as failed:  # the error is raised outside, once the half-built objects are collected
         try:
             with h5netcdf.File(p, "r") as f:
                 attrs = {k: _py(v) for k, v in f.attrs.items()}
@@ -171,6 +175,8 @@ def read_result(path: str | Path, *, foreign_ok: bool = True) -> StoredRun:
             reason = " ".join(str(exc).split())[:200] or type(exc).__name__
             error = StoredRunError(p, f"not a readable bridgesim result ({type(exc).__name__}: {reason}); "
                                       "the file is truncated, damaged or of another format")
+        if error is not None:
+            failed.append(True)
     if error is not None:
         raise error
     missing = sorted(d for d in dims if d not in coords)
