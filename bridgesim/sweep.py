@@ -209,22 +209,70 @@ def _die_with_parent() -> None:
     threading.Thread(target=watch, daemon=True, name="bridgesim-parent-watch").start()
 
 
-def _worker_init() -> None:
-    """Pool worker set-up: die with the sweep process; SIGINT is the parent's, SIGTERM stops the point cleanly."""
+def _worker_init(numba_threads: int) -> None:
+    """Pool worker set-up: die with the sweep process; SIGINT is the parent's, SIGTERM stops the point cleanly.
+
+    A forked worker inherits numba already imported, with the parent's thread count; it is
+    lowered here to ``numba_threads`` (a spawned worker reads ``NUMBA_NUM_THREADS`` itself).
+    """
     import signal
+    import sys
 
     _die_with_parent()
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _worker_sigterm)
     if hasattr(signal, "SIGXFSZ"):
         signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    if "numba" in sys.modules:
+        import numba
+
+        numba.set_num_threads(max(1, min(numba_threads, numba.config.NUMBA_NUM_THREADS)))
 
 
-def _pin_threads(workers: int) -> None:
-    """Workers use one BLAS thread each and share the cores for numba."""
+#: NUMBA_NUM_THREADS as the user set it (before any sweep of this process wrote its own)
+_USER_NUMBA_THREADS = os.environ.get("NUMBA_NUM_THREADS")
+
+
+def _usable_cores() -> int:
+    """Cores this process may run on (its CPU affinity where the OS reports one)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
+def _pin_threads(workers: int) -> int:
+    """Workers use one BLAS thread each and share the cores for numba: cores // workers each.
+
+    A smaller ``NUMBA_NUM_THREADS`` set by the user is kept.  Returns the numba threads per worker.
+    """
     for var in THREAD_VARS:
         os.environ[var] = "1"
-    os.environ["NUMBA_NUM_THREADS"] = str(max(1, (os.cpu_count() or 1) // max(1, workers)))
+    n = max(1, _usable_cores() // max(1, workers))
+    with contextlib.suppress(ValueError):
+        if _USER_NUMBA_THREADS is not None and 1 <= int(_USER_NUMBA_THREADS) < n:
+            n = int(_USER_NUMBA_THREADS)
+    os.environ["NUMBA_NUM_THREADS"] = str(n)
+    return n
+
+
+def _start_method() -> str:
+    """``fork`` on Linux while this process has started no numba thread pool, else ``spawn``.
+
+    A forked worker inherits the modules the sweep's validation already imported (config schemas,
+    the model's experiments module, numba), which a spawned one imports again: 0.5-0.7 s per worker
+    on the project machine.  Forking is safe only before numba launches its threads (its
+    ``workqueue`` layer is not fork-safe once running), and only where fork is the platform's
+    own model, so anything else spawns.
+    """
+    import sys
+
+    if not sys.platform.startswith("linux"):
+        return "spawn"
+    par = sys.modules.get("numba.np.ufunc.parallel")
+    if par is not None and getattr(par, "_is_initialized", True):
+        return "spawn"
+    return "fork"
 
 
 @dataclass
@@ -360,15 +408,16 @@ def _clear_after(pids: set[int], todo: list[Point]) -> None:
 
 def _run_pool(todo: list[Point], out_root: str, force: bool, argv: list[str], workers: int,
               record: Callable[[Point, dict[str, Any]], bool]) -> None:
-    """Run points in a spawn process pool whose workers die with this process; stop it cleanly on an interrupt."""
+    """Run points in a process pool (:func:`_start_method`) whose workers die with this process; stop cleanly if interrupted."""
     import multiprocessing as mp
     import signal
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
-    _pin_threads(workers)
+    threads = _pin_threads(workers)
     # a SIGKILLed sweep leaves the resource tracker to clean up; its leak warning is noise, not a problem
     os.environ.setdefault("PYTHONWARNINGS", "ignore::UserWarning:multiprocessing.resource_tracker")
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"), initializer=_worker_init)
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context(_start_method()),
+                               initializer=_worker_init, initargs=(threads,))
     futures = {}
     try:
         futures = {pool.submit(run_point, p.config, out_root, force, argv): p for p in todo}

@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -94,3 +97,39 @@ def test_dask_executor_gives_the_same_points(girder_config):
     _, dk = _sweep(cfg, ["load.speed=0.2,0.3"], executor="dask", workers=2, force=True)
     assert dk.done == 2
     np.testing.assert_array_equal(a, read_result(dk.directory / "sweep.h5").variables["displacement"].data)
+
+
+def test_worker_threads_are_the_cores_shared_out_and_a_smaller_user_value_is_kept(monkeypatch):
+    import bridgesim.sweep as sw
+
+    monkeypatch.setattr(sw, "_usable_cores", lambda: 8)
+    monkeypatch.setattr(sw, "_USER_NUMBA_THREADS", None)
+    for var in ("NUMBA_NUM_THREADS", *sw.THREAD_VARS):
+        monkeypatch.delenv(var, raising=False)
+    assert [sw._pin_threads(w) for w in (1, 2, 3, 8, 16)] == [8, 4, 2, 1, 1]
+    assert os.environ["NUMBA_NUM_THREADS"] == "1" and os.environ["OMP_NUM_THREADS"] == "1"
+    monkeypatch.setattr(sw, "_USER_NUMBA_THREADS", "3")
+    assert [sw._pin_threads(w) for w in (1, 2, 4)] == [3, 3, 2]  # never more than the user asked for
+    monkeypatch.setattr(sw, "_USER_NUMBA_THREADS", "lots")
+    assert sw._pin_threads(2) == 4
+
+
+def test_cli_sweep_workers_fork_share_the_cores_and_reproduce_the_serial_points(girder_config, tmp_path):
+    cfg = girder_config(load={"kind": "moving_loads", "count": 1, "speed": 0.3, "speed_noise": 0.3, "window": False},
+                        analysis={"kind": "monte_carlo", "axis": "speed", "values": {"start": 0.3, "stop": 0.3, "num": 1}},
+                        solver={"kind": "srk4", "dt": 0.05, "t_end": 20.0, "transient": 10.0, "paths": 300})
+    grid = ["--grid", "load.speed_noise=0.1,0.2,0.3"]
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_NUM_THREADS"}
+    out = {}
+    for w in ("1", "2"):
+        r = subprocess.run([sys.executable, "-m", "bridgesim", "sweep", str(cfg), *grid, "--workers", w, "--force"],
+                           capture_output=True, text=True, env=env, timeout=300)
+        assert r.returncode == 0, r.stderr
+        d = Path(r.stdout.strip().splitlines()[-1])
+        out[w] = read_result(d / "sweep.h5").variables["mean_square"].data
+        rows = [json.loads(l) for l in (d / "manifest.jsonl").read_text().splitlines()]
+        threads = {read_result(Path(m["directory"]) / "run.h5").attrs["numba_threads"] for m in rows}
+        cores = len(os.sched_getaffinity(0))
+        assert threads == {cores if w == "1" else max(1, cores // 2)}
+    np.testing.assert_array_equal(out["1"], out["2"])
+    assert np.all(np.isfinite(out["1"])) and len(np.unique(out["1"])) == 3

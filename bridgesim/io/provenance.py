@@ -38,7 +38,7 @@ def provenance(argv: list[str] | None = None) -> dict[str, Any]:
     import scipy
 
     commit, dirty = git_state()
-    return {
+    out = {
         "bridgesim_version": bridgesim.__version__,
         "git_commit": commit,
         "git_dirty": dirty,
@@ -51,3 +51,10 @@ def provenance(argv: list[str] | None = None) -> dict[str, Any]:
         "scipy_version": scipy.__version__,
         "h5py_version": h5py.__version__,
     }
+    nb = sys.modules.get("numba")
+    if nb is not None:  # only where a kernel ran: asking numba would otherwise start its threads
+        out["numba_version"] = nb.__version__
+        par = sys.modules.get("numba.np.ufunc.parallel")
+        if par is not None and getattr(par, "_is_initialized", False):
+            out["numba_threads"] = int(nb.get_num_threads())
+    return out

@@ -43,8 +43,8 @@ DATA = HERE / "data"
 
 #: relative and absolute (times the variable's max |value|) tolerance of float comparisons
 RTOL = 1e-12
-#: root attributes that change from run to run (timing, working-tree state) or are not results
-VOLATILE_ATTRS = frozenset({"wall_time_s", "git_dirty"})
+#: root attributes that change from run to run or machine to machine (timing, working-tree state, threads): not results
+VOLATILE_ATTRS = frozenset({"wall_time_s", "git_dirty", "numba_threads"})
 
 
 def load_cases() -> dict[str, dict[str, Any]]:
