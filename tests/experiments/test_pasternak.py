@@ -174,6 +174,55 @@ def test_fractional_basin_has_three_outcomes_with_finite_entropies_in_range():
     assert 0 < Sb <= Sbb <= math.log(3) + 1e-12
 
 
+
+def _basin_exp(n: int, t_end: float, perturbation: float = 0.05):
+    return _exp({"kind": "basin", "Omega": 1.14, "theta0": {"start": -1.6, "stop": 1.6, "num": n},
+                 "y0": {"start": -1.6, "stop": 1.6, "num": n}, "box": 4, "perturbation": perturbation},
+                alpha=0.5, load={"kind": "moving_loads", "count": 6, "spacing": 0.2, "P0": 0.02},
+                solver={"kind": "fractional", "method": "gl", "dt": 0.05, "t_end": t_end, "escape_factor": 3.0})
+
+
+def test_large_fractional_basin_samples_its_uncertainty_cells_and_stores_the_binomial_error():
+    r = run_analysis(_basin_exp(66, 6.0))  # 4356 cells > 4096: the test re-runs 4096 of them
+    v = r.variables["uncertain_fraction_stderr"]
+    assert v.attrs["cells_sampled"] == 4096 and v.attrs["cells"] == 66 * 66
+    f = float(r.variables["uncertain_fraction"].data)
+    assert 0 < f < 1
+    assert float(v.data) == pytest.approx(math.sqrt(f * (1 - f) / 4096), rel=1e-12)
+
+
+@pytest.mark.slow
+def test_sampled_fractional_uncertain_fraction_agrees_with_every_cell_perturbed_within_four_standard_errors():
+    from bridgesim.analyses import basin as bas
+    from bridgesim.analyses import basin_metrics
+    from bridgesim.analyses.fractional import FractionalSettings
+    from bridgesim.analyses.pasternak import simulation as sim
+
+    exp = _basin_exp(150, 30.0)  # 22 500 cells: a random fifth (4500) is re-run
+    r = run_analysis(exp)
+    f = float(r.variables["uncertain_fraction"].data)
+    err = float(r.variables["uncertain_fraction_stderr"].data)
+    assert r.variables["uncertain_fraction_stderr"].attrs["cells_sampled"] == 4500
+    # every cell perturbed, by the same classification but other random directions
+    s, st = resolve(exp), FractionalSettings.of(exp.solver)
+    a = exp.analysis
+    Om = float(r.attrs["Omega"])
+    from bridgesim.models.pasternak import forcing_sums
+
+    F0N, G0N = forcing_sums(float(r.attrs["P0"]), s.count, s.spacing)
+    rows = s.param_rows(1, lam=float(r.attrs["lam"]), F0N=F0N, G0N=G0N, Omega=Om)
+
+    def classify(points: np.ndarray) -> np.ndarray:
+        res = sim.integrate(s, np.repeat(np.atleast_2d(rows), points.shape[0], axis=0), points, st,
+                            output_every=st.n_steps, progress=lambda d, t: None)
+        return bas.classify(res.final, res.escaped)[0]
+
+    pts = bas.grid(a.theta0.values(), a.y0.values())
+    f_all = basin_metrics.uncertain_fraction_from_classifier(classify, pts, a.perturbation, rng=7)
+    err_all = math.sqrt(f_all * (1 - f_all) / pts.shape[0])
+    assert 0.01 < f_all < 0.5
+    assert abs(f - f_all) < 4 * math.hypot(err, err_all)
+
 def _bad(analysis: dict, **kw) -> set[str]:
     exp = _exp(analysis, **kw)
     keys = {k for k, _ in check(exp)}

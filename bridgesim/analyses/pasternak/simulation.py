@@ -11,8 +11,9 @@ Glossary: ``chi`` modal displacement, ``chi_s`` saddle distance ``sqrt(-Omega0^2
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -137,14 +138,16 @@ def upper_start(amplitude: np.ndarray, stable: np.ndarray, s: model.PasternakSys
 
 def basin_map(s: model.PasternakSystem, rows: np.ndarray, theta0: np.ndarray, y0: np.ndarray,
               settings: FractionalSettings, *, perturbation: float, seed: np.random.SeedSequence, box: int,
-              progress: Callable[[int, int], None]) -> tuple[np.ndarray, basin.BasinMetrics]:
+              progress: Callable[[int, int], None]) -> tuple[np.ndarray, basin.BasinMetrics, float, int]:
     """Outcome labels of fractional paths from the grid ``theta0`` x ``y0`` and the basin metrics.
 
     A path is escaped once ``|chi|`` exceeds ``escape_factor * chi_s`` and labelled by the side it
     escapes to (:data:`~bridgesim.analyses.layouts.ESCAPED_NEGATIVE` / ``ESCAPED_POSITIVE``); every
     other path is :data:`~bridgesim.analyses.layouts.BOUNDED` (:func:`bridgesim.analyses.basin.classify`).
-    With ``perturbation > 0`` every point is re-integrated displaced by ``perturbation`` in a random
-    direction drawn from ``seed`` (uncertain fraction).
+    With ``perturbation > 0`` the cells of :func:`bridgesim.analyses.basin.uncertainty_cells` (every
+    cell of a map up to 4096 cells, else a random fifth) are re-integrated displaced by
+    ``perturbation`` in a random direction drawn from ``seed``: the uncertain fraction f(eps), a
+    binomial proportion, with its standard error.
 
     Parameters
     ----------
@@ -157,19 +160,30 @@ def basin_map(s: model.PasternakSystem, rows: np.ndarray, theta0: np.ndarray, y0
     -------
     labels : ndarray of int8, shape (len(y0), len(theta0))
     metrics : BasinMetrics
+    uncertain_fraction_stderr : float
+        Binomial standard error of ``metrics.uncertain_fraction`` (NaN without perturbation).
+    cells_sampled : int
+        Cells re-integrated for f(eps) (0 without perturbation).
     """
     pts = basin.grid(theta0, y0)
+    P = pts.shape[0]
     runs = [pts]
+    cells = np.zeros(0, dtype=np.int64)
     if perturbation > 0:
-        u = np.random.default_rng(seed).standard_normal(pts.shape)
-        runs.append(pts + perturbation * u / np.linalg.norm(u, axis=1, keepdims=True))
+        rng = np.random.default_rng(seed)
+        cells = basin.uncertainty_cells(P, rng)  # every cell (no draw) up to 4096 cells
+        u = rng.standard_normal((cells.size, pts.shape[1]))
+        runs.append(pts[cells] + perturbation * u / np.linalg.norm(u, axis=1, keepdims=True))
     allp = np.concatenate(runs)
     r = integrate(s, np.repeat(np.atleast_2d(rows), allp.shape[0], axis=0), allp, settings,
                   output_every=settings.n_steps, progress=progress)
     labels, _ = basin.classify(r.final, r.escaped)
-    lab = labels[: pts.shape[0]].reshape(y0.size, theta0.size)
-    pert = labels[pts.shape[0]:].reshape(lab.shape) if perturbation > 0 else None
-    return lab, basin.metrics(lab, pert, box)
+    lab = labels[:P].reshape(y0.size, theta0.size)
+    m = basin.metrics(lab, None, box)
+    if perturbation <= 0:
+        return lab, m, math.nan, 0
+    unc, err = basin.uncertain_fraction_sampled(labels[:P][cells], labels[P:])
+    return lab, replace(m, uncertain_fraction=unc), err, int(cells.size)
 
 
 @dataclass(frozen=True)
