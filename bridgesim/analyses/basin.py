@@ -18,9 +18,11 @@ import numpy as np
 
 from bridgesim.analyses import basin_metrics
 from bridgesim.analyses.layouts import BOUNDED, ESCAPED_NEGATIVE, ESCAPED_POSITIVE
+from bridgesim.analyses.result import Variable
 
 __all__ = ["MAX_BOUNDED_ATTRACTORS", "UNCERTAINTY_ALL_CELLS", "UNCERTAINTY_SHARE", "grid", "classify", "features", "Stage",
-           "integrate_staged", "uncertainty_cells", "uncertain_fraction_sampled", "BasinMetrics", "metrics"]
+           "integrate_staged", "uncertainty_cells", "uncertain_fraction_sampled", "uncertain_fraction_stderr",
+           "BasinMetrics", "metrics"]
 
 #: At most this many distinct bounded attractors are told apart (labels BOUNDED, BOUNDED + 1, ...).
 MAX_BOUNDED_ATTRACTORS = 4
@@ -206,6 +208,18 @@ def uncertain_fraction_sampled(labels: np.ndarray, perturbed: np.ndarray) -> tup
     m = differ.size
     f = float(differ.mean()) if m else float("nan")
     return f, float(np.sqrt(f * (1.0 - f) / m)) if m else float("nan")
+
+
+def uncertain_fraction_stderr(stderr: float, cells_sampled: int, cells: int) -> Variable:
+    """The stored ``uncertain_fraction_stderr`` scalar of a basin layout.
+
+    Parameters
+    ----------
+    stderr : binomial standard error of f(eps) (:func:`uncertain_fraction_sampled`).
+    cells_sampled, cells : cells re-run perturbed, and cells of the map.
+    """
+    return Variable((), np.array(stderr), "1", "standard error of the uncertain fraction (binomial, over the sampled cells)",
+                    {"cells_sampled": int(cells_sampled), "cells": int(cells)})
 
 
 @dataclass(frozen=True)

@@ -276,30 +276,24 @@ def melnikov(exp: Experiment, progress: Progress) -> Result:
 def basin(exp: Experiment, progress: Progress) -> Result:
     """Basin of the bounded attractor of Eq. (157) over (chi(0), chi'(0)), with safe fraction and entropies (Fig. 29).
 
-    Every grid point is a path of one fractional ensemble, labelled by the side it escapes to
-    (or bounded), so that three outcomes allow ``S_bb > ln 2``.  The uncertain fraction
-    re-integrates the sampled cells (every cell up to 4096, else a random fifth) displaced by
-    ``analysis.perturbation`` in a random direction (seeded), with its binomial standard error.
+    Every grid point is a path of one fractional ensemble, labelled by the side it escapes to (or bounded), so that
+    three outcomes allow ``S_bb > ln 2``; f(eps) re-runs sampled cells (:func:`.simulation.basin_map`).
     """
     s, a, st = resolve(exp), exp.analysis, FractionalSettings.of(exp.solver)
     Om, P0 = _omega(exp, s), _P0(s)
     F0N, G0N = model.forcing_sums(P0, s.count, s.spacing)
     th, vv, lam = a.theta0.values(), a.y0.values(), float(s.lam_at(s.alpha))
-    lab, bm, unc_err, n_sampled = sim.basin_map(
+    lab, bm, unc_err = sim.basin_map(
         s, s.param_rows(1, lam=lam, F0N=F0N, G0N=G0N, Omega=Om), th, vv, st, perturbation=a.perturbation, box=a.box,
         progress=_steps(progress), seed=np.random.SeedSequence(exp.seed, spawn_key=tuple(exp.seed_spawn_key)))
     P0cr, ent = float(mel.P0cr(Om, s.coefficients(lam), s.count, s.spacing)), bm.entropy
-    extra = {"P0cr": Variable((), np.array(P0cr), "1", "Melnikov critical load P0cr, Eq. (174) corrected")}
-    if a.perturbation > 0:
-        extra["uncertain_fraction_stderr"] = Variable(
-            (), np.array(unc_err), "1", "standard error of the uncertain fraction (binomial, over the sampled cells)",
-            {"cells_sampled": n_sampled, "cells": int(lab.size)})
+    extra = {"P0cr": Variable((), np.array(P0cr), "1", "Melnikov critical load P0cr, Eq. (174) corrected"),
+             **({"uncertain_fraction_stderr": unc_err} if unc_err is not None else {})}
     return layouts.basin(
         coord("theta0", th, "1", "initial displacement chi(0)"), coord("y0", vv, "1", "initial velocity dchi/dtau(0)"),
         lab, n_bounded=1, long_name="outcome of the fractional integration of Eq. (157)",
         safe_fraction=bm.safe_fraction, uncertain_fraction=bm.uncertain_fraction, perturbation=a.perturbation,
-        basin_entropy=ent.S_b, boundary_basin_entropy=ent.S_bb, box=a.box,
-        extra_variables=extra,
+        basin_entropy=ent.S_b, boundary_basin_entropy=ent.S_bb, box=a.box, extra_variables=extra,
         attrs={"Omega": Om, "P0": P0, "alpha": s.alpha, "lam": lam, "fractal_boundary": int(ent.fractal_boundary),
                "n_boundary_boxes": ent.n_boundary_boxes, "n_labels": ent.n_labels},
         messages=(f"S_bb = {ent.S_bb:.3f} {'>' if ent.fractal_boundary else '<='} ln 2; P0 = {P0:g}, P0cr = {P0cr:.4g}",))

@@ -146,9 +146,7 @@ def basin_map(s: model.CableStayedSystem, theta0: np.ndarray, y0: np.ndarray, in
     ent = m.entropy
     tc, tv, msg = mel.threshold_context(s, noisy)
     if perturbation > 0:
-        tv["uncertain_fraction_stderr"] = Variable(
-            (), np.array(unc_err), "1", "standard error of the uncertain fraction (binomial, over the sampled cells)",
-            {"cells_sampled": n_sampled, "cells": int(P)})
+        tv["uncertain_fraction_stderr"] = bas.uncertain_fraction_stderr(unc_err, n_sampled, P)
     tv["fractal_boundary"] = Variable((), np.array(int(ent.fractal_boundary), np.int8), "1", "S_bb > ln 2 (fractal boundary)",
                                       {"flag_values": np.array([0, 1], np.int8), "flag_meanings": "not_shown fractal"})
     messages = [msg, f"safe fraction {m.safe_fraction:.3f}, S_bb = {ent.S_bb:.3f} "

@@ -11,7 +11,6 @@ Glossary: ``chi`` modal displacement, ``chi_s`` saddle distance ``sqrt(-Omega0^2
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
@@ -138,7 +137,7 @@ def upper_start(amplitude: np.ndarray, stable: np.ndarray, s: model.PasternakSys
 
 def basin_map(s: model.PasternakSystem, rows: np.ndarray, theta0: np.ndarray, y0: np.ndarray,
               settings: FractionalSettings, *, perturbation: float, seed: np.random.SeedSequence, box: int,
-              progress: Callable[[int, int], None]) -> tuple[np.ndarray, basin.BasinMetrics, float, int]:
+              progress: Callable[[int, int], None]) -> tuple[np.ndarray, basin.BasinMetrics, Variable | None]:
     """Outcome labels of fractional paths from the grid ``theta0`` x ``y0`` and the basin metrics.
 
     A path is escaped once ``|chi|`` exceeds ``escape_factor * chi_s`` and labelled by the side it
@@ -160,10 +159,9 @@ def basin_map(s: model.PasternakSystem, rows: np.ndarray, theta0: np.ndarray, y0
     -------
     labels : ndarray of int8, shape (len(y0), len(theta0))
     metrics : BasinMetrics
-    uncertain_fraction_stderr : float
-        Binomial standard error of ``metrics.uncertain_fraction`` (NaN without perturbation).
-    cells_sampled : int
-        Cells re-integrated for f(eps) (0 without perturbation).
+    uncertain_fraction_stderr : Variable or None
+        Binomial standard error of ``metrics.uncertain_fraction`` with the cells it sampled
+        (:func:`bridgesim.analyses.basin.uncertain_fraction_stderr`); None without perturbation.
     """
     pts = basin.grid(theta0, y0)
     P = pts.shape[0]
@@ -181,9 +179,9 @@ def basin_map(s: model.PasternakSystem, rows: np.ndarray, theta0: np.ndarray, y0
     lab = labels[:P].reshape(y0.size, theta0.size)
     m = basin.metrics(lab, None, box)
     if perturbation <= 0:
-        return lab, m, math.nan, 0
+        return lab, m, None
     unc, err = basin.uncertain_fraction_sampled(labels[:P][cells], labels[P:])
-    return lab, replace(m, uncertain_fraction=unc), err, int(cells.size)
+    return lab, replace(m, uncertain_fraction=unc), basin.uncertain_fraction_stderr(err, cells.size, P)
 
 
 @dataclass(frozen=True)
