@@ -13,6 +13,7 @@ import contextlib
 import itertools
 import json
 import os
+import sys
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
@@ -175,12 +176,32 @@ def run_point(config: dict[str, Any], out: str, force: bool, argv: list[str]) ->
 
 #: True while a worker computes a point (its SIGTERM is then an interrupt that cleans up)
 _IN_POINT = False
+#: True once a worker's point was interrupted (see :func:`_worker_unraisable`)
+_STOPPING = False
 
 
 def _worker_sigterm(signum: int, frame: object) -> None:
+    global _STOPPING
     if _IN_POINT:
+        _STOPPING = True
         raise KeyboardInterrupt
     os._exit(130)
+
+
+def _worker_unraisable(unraisable: Any) -> None:
+    """A worker's hook for the exceptions Python cannot raise (in a C callback or a finaliser).
+
+    The interrupt of :func:`_worker_sigterm` can land inside such a callback, numba's compiler
+    hooks on a cold cache for one: Python would print its traceback and drop it.  It is sent
+    again from a short timer instead, so that it is raised where it can stop the point.
+    """
+    if _STOPPING and issubclass(unraisable.exc_type, KeyboardInterrupt):
+        import signal
+        import threading
+
+        threading.Timer(0.05, os.kill, (os.getpid(), signal.SIGTERM)).start()
+        return
+    sys.__unraisablehook__(unraisable)
 
 
 def _die_with_parent() -> None:
@@ -216,17 +237,21 @@ def _worker_init(numba_threads: int) -> None:
     lowered here to ``numba_threads`` (a spawned worker reads ``NUMBA_NUM_THREADS`` itself).
     """
     import signal
-    import sys
 
     _die_with_parent()
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _worker_sigterm)
     if hasattr(signal, "SIGXFSZ"):
         signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    sys.unraisablehook = _worker_unraisable
     if "numba" in sys.modules:
         import numba
+        from numba.core import config
 
-        numba.set_num_threads(max(1, min(numba_threads, numba.config.NUMBA_NUM_THREADS)))
+        # numba re-reads NUMBA_NUM_THREADS at every compile and refuses a change once its threads run:
+        # take the pinned value now, before set_num_threads launches them
+        config.reload_config()
+        numba.set_num_threads(max(1, min(numba_threads, config.NUMBA_NUM_THREADS)))
 
 
 #: NUMBA_NUM_THREADS as the user set it (before any sweep of this process wrote its own)
@@ -265,8 +290,6 @@ def _start_method() -> str:
     ``workqueue`` layer is not fork-safe once running), and only where fork is the platform's
     own model, so anything else spawns.
     """
-    import sys
-
     if not sys.platform.startswith("linux"):
         return "spawn"
     par = sys.modules.get("numba.np.ufunc.parallel")

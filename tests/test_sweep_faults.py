@@ -45,9 +45,9 @@ def _alive(pid: int) -> bool:
     return state != "Z"
 
 
-def _start_sweep(cfg: Path) -> tuple[subprocess.Popen, Path]:
+def _start_sweep(cfg: Path, env: dict[str, str] | None = None) -> tuple[subprocess.Popen, Path]:
     proc = subprocess.Popen([sys.executable, "-m", "bridgesim", "sweep", str(cfg), "--grid", "load.speed=0.2,0.25,0.3,0.35",
-                             "--workers", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                             "--workers", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     root = Path(cfg).parent / "runs" / "t"
     deadline = time.time() + 120
     while len([p for p in root.glob("*/.lock") if "sweep-" not in str(p)]) < 2 and time.time() < deadline:
@@ -80,6 +80,21 @@ def test_a_sigtermed_sweep_stops_writes_the_manifest_and_exits_130(girder_config
     (manifest,) = list(root.glob("sweep-*/manifest.jsonl"))
     status = [json.loads(line)["status"] for line in manifest.read_text().splitlines()]
     assert len(status) == 4 and set(status) <= {"done", "interrupted"} and "interrupted" in status
+    assert not list(root.glob("*/.lock")) and not list(root.glob("*/*.partial"))
+
+
+def test_a_sweep_sigtermed_while_its_workers_compile_stops_cleanly_without_a_traceback(girder_config, tmp_path):
+    # a cold numba cache: the workers compile their kernels when the signal lands, and numba's compiler calls back
+    # into Python from C, where an interrupt cannot be raised (it is re-sent until it lands in Python code)
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cold-numba-cache")}
+    proc, root = _start_sweep(_slow_points(girder_config), env=env)
+    time.sleep(0.3)
+    t0 = time.monotonic()
+    proc.send_signal(signal.SIGTERM)
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert time.monotonic() - t0 < 20
+    assert "Traceback" not in err and "Exception ignored" not in err, err
     assert not list(root.glob("*/.lock")) and not list(root.glob("*/*.partial"))
 
 
