@@ -15,7 +15,7 @@ import json
 import os
 import sys
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -382,16 +382,8 @@ def _run_sweep(points: list[Point], grid: dict[str, list[Any]], directory: Path,
 
     interrupted = False
     try:
-        if todo and executor == "local" and workers <= 1:
-            for p in todo:
-                if record(p, run_point(p.config, out_root, force, argv)):
-                    break
-        elif todo and executor == "local":
-            _run_pool(todo, out_root, force, argv, workers, record)
-        elif todo and executor == "dask":
-            _run_dask(todo, out_root, force, argv, workers, scheduler, record)
-        elif todo:
-            raise ValueError(f"unknown executor {executor!r}; use local or dask")
+        with _thread_env_restored():  # the pinning is the workers', not this process's after the sweep
+            _dispatch(todo, out_root, force, argv, executor, workers, scheduler, record)
     except KeyboardInterrupt:
         interrupted = True
     with runs.deferred_interrupts() as pending:  # a second Ctrl-C must not lose the manifest
@@ -399,6 +391,40 @@ def _run_sweep(points: list[Point], grid: dict[str, list[Any]], directory: Path,
     if interrupted or pending:
         raise KeyboardInterrupt
     return summary
+
+
+def _dispatch(todo: list[Point], out_root: str, force: bool, argv: list[str] | None, executor: str, workers: int,
+              scheduler: str | None, record: Callable[[Point, dict[str, Any]], bool]) -> None:
+    """Run the points ``todo`` on the chosen executor, calling ``record`` as each one ends."""
+    if todo and executor == "local" and workers <= 1:
+        for p in todo:
+            if record(p, run_point(p.config, out_root, force, argv)):
+                break
+    elif todo and executor == "local":
+        _run_pool(todo, out_root, force, argv, workers, record)
+    elif todo and executor == "dask":
+        _run_dask(todo, out_root, force, argv, workers, scheduler, record)
+    elif todo:
+        raise ValueError(f"unknown executor {executor!r}; use local or dask")
+
+
+@contextlib.contextmanager
+def _thread_env_restored() -> Iterator[None]:
+    """Put back the thread variables that :func:`_pin_threads` sets for the workers.
+
+    Left changed, ``NUMBA_NUM_THREADS`` would make numba refuse this process's next compile
+    (it re-reads the variable and cannot resize threads it already runs).
+    """
+    names = ("NUMBA_NUM_THREADS", *THREAD_VARS)
+    saved = {k: os.environ.get(k) for k in names}
+    try:
+        yield
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
 
 
 def _finish(points: list[Point], grid: dict[str, list[Any]], records: dict[int, dict[str, Any]], directory: Path,

@@ -81,8 +81,11 @@ def test_point_results_do_not_depend_on_the_worker_count(girder_config, tmp_path
     grid = ["load.speed=0.2,0.3,0.4"]
     _, serial = _sweep(cfg, grid)
     a = read_result(serial.directory / "sweep.h5").variables["displacement"].data
+    before = {k: os.environ.get(k) for k in ("NUMBA_NUM_THREADS", "OMP_NUM_THREADS")}
     _, parallel = _sweep(cfg, grid, workers=2, force=True)
     assert parallel.done == 3
+    # the workers' thread pinning is undone here: numba would refuse this process's next compile
+    assert {k: os.environ.get(k) for k in before} == before
     b = read_result(parallel.directory / "sweep.h5").variables["displacement"].data
     np.testing.assert_array_equal(a, b)
     assert not np.allclose(a[0], a[1])  # spawned seeds differ between points
