@@ -224,8 +224,12 @@ def basin(tmp: Path) -> None:
     small = write(tmp, "basin_small", basin_config(16, 600, 1e-3))
     whole(["run", str(small), "--force"])
     ps = BASIN_N * BASIN_N * BASIN_STEPS
-    w0 = whole(["run", str(p0), "--force"])
-    w1 = whole(["run", str(p1), "--force"])
+    # three interleaved pairs, medians: a single pair on this VM varied from -5 % to +32 % for a cost that is
+    # +20 % by design (a fifth of the cells re-run)
+    pairs = [(whole(["run", str(p0), "--force"]), whole(["run", str(p1), "--force"])) for _ in range(1 if QUICK else 3)]
+    w0 = statistics.median(a for a, _ in pairs)
+    w1 = statistics.median(b for _, b in pairs)
+    extra = statistics.median(b / a - 1 for a, b in pairs)
     runs = sorted((tmp / "runs" / "basin_unc").glob("*/run.h5"))
     r = read_result(runs[-1])
     safe = float(r.variables["safe_fraction"].data)
@@ -246,7 +250,7 @@ def basin(tmp: Path) -> None:
     rn = 40 * 40 * 2000 / tn
     row(f"basin {BASIN_N} x {BASIN_N}, {BASIN_STEPS:.0e} RK4 steps, safe fraction {safe:.2f}",
         f"{w0:.2f} s ({'met' if w0 <= 8 else 'NOT met'} <= 8 s); {w1:.2f} s with the uncertainty test "
-        f"(+{100 * (w1 / w0 - 1):.0f} %, target <= 25 %)",
+        f"(+{100 * extra:.0f} %, {'met' if extra <= 0.25 else 'NOT met'}, target <= 25 %; medians of {len(pairs)} pairs)",
         f"engine {e:.2f} s = {ps / e:.3e} path-steps/s",
         f"f(1e-3) = {unc:.4f} +- {err:.4f}; numpy RK4 baseline {rn:.3e} -> engine/numpy {ps / e / rn:.1f}x")
 
@@ -272,7 +276,8 @@ def sweep(tmp: Path) -> None:
     b1, b2 = sorted(pairs, key=lambda t: t[1] / t[0])[len(pairs) // 2]
     med = ratios[len(ratios) // 2]
     long_p = write(tmp, "sweep_long", mc_config(SWEEP_PATHS, 3 * SWEEP_STEPS))
-    c1, c2 = pair(long_p, env1)
+    long_pairs = sorted((pair(long_p, env1) for _ in range(1 if QUICK else 3)), key=lambda t: t[1] / t[0])
+    c1, c2 = long_pairs[len(long_pairs) // 2]  # the median pair
     # the fixed cost C of a sweep (start-up, validation, the first point's numba initialisation, combining),
     # measured as a sweep of 8 tiny points; with a point's time T = (t1 - C) / 8 the best ratio two workers
     # can reach is (C + 4 T) / (C + 8 T)
@@ -287,8 +292,8 @@ def sweep(tmp: Path) -> None:
              f"per point bounds 2 workers at (C + 4T)/(C + 8T) = {(fixed + 4 * t_point) / (fixed + 8 * t_point):.3f}x")
     t_long = (c1 - fixed) / 8.0
     row(f"sweep of 8 SRK4 points, 3x longer ({SWEEP_PATHS} paths x {3 * SWEEP_STEPS} steps each)",
-        f"NUMBA_NUM_THREADS=1: workers 1: {c1:.2f} s, workers 2: {c2:.2f} s -> {c2 / c1:.3f}x "
-        f"({'met' if c2 / c1 <= 0.55 else 'NOT met'}, target <= 0.55)", "-",
+        f"NUMBA_NUM_THREADS=1: workers 1: {c1:.2f} s, workers 2: {c2:.2f} s -> median {c2 / c1:.3f}x of "
+        f"{', '.join(f'{b / a:.3f}' for a, b in long_pairs)} ({'met' if c2 / c1 <= 0.55 else 'NOT met'}, target <= 0.55)", "-",
         f"baseline: workers 1; bound (C + 4T)/(C + 8T) = {(fixed + 4 * t_long) / (fixed + 8 * t_long):.3f}x")
 
 
