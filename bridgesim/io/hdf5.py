@@ -108,26 +108,20 @@ class StoredRunError(ValueError):
 
 
 @contextlib.contextmanager
-def _quiet_finalisers() -> Iterator[list[bool]]:
+def _quiet_finalisers() -> Iterator[None]:
     """Silence finalisers of objects a damaged file left half-built.
 
     h5netcdf's ``File`` whose constructor fails on a bit-flipped header prints an
     "Exception ignored in ... close" traceback when collected; the error itself is
-    reported by :func:`read_result`.  The caller appends to the yielded list when a
-    read failed: only then is there anything half-built to collect (a full
-    ``gc.collect`` per successful read made combining a sweep's runs 2x slower).
+    reported by :func:`read_result`, which collects them inside this block.
     """
-    import gc
     import sys
 
     previous = sys.unraisablehook
     sys.unraisablehook = lambda unraisable: None
-    failed: list[bool] = []
     try:
-        yield failed
+        yield
     finally:
-        if failed:
-            gc.collect()
         sys.unraisablehook = previous
 
 
@@ -149,13 +143,15 @@ def read_result(path: str | Path, *, foreign_ok: bool = True) -> StoredRun:
         root attribute of :data:`_MARKERS`), has a dimension without a coordinate,
         or has unreadable metadata or data (a truncated or bit-flipped file).
     """
+    import gc
+
     import h5netcdf
 
     p = Path(path)
     coords: dict[str, Variable] = {}
     variables: dict[str, Variable] = {}
     error: StoredRunError | None = None
-    with _quiet_finalisers() as failed:  # the error is raised outside, once the half-built objects are collected
+    with _quiet_finalisers():  # the error is raised outside, once the half-built objects are collected
         try:
             with h5netcdf.File(p, "r") as f:
                 attrs = {k: _py(v) for k, v in f.attrs.items()}
@@ -175,8 +171,8 @@ def read_result(path: str | Path, *, foreign_ok: bool = True) -> StoredRun:
             reason = " ".join(str(exc).split())[:200] or type(exc).__name__
             error = StoredRunError(p, f"not a readable bridgesim result ({type(exc).__name__}: {reason}); "
                                       "the file is truncated, damaged or of another format")
-        if error is not None:
-            failed.append(True)
+        if error is not None:  # only a failed read leaves half-built objects (a collect per read cost 2x on sweeps)
+            gc.collect()
     if error is not None:
         raise error
     missing = sorted(d for d in dims if d not in coords)
