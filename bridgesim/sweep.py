@@ -266,11 +266,17 @@ def _usable_cores() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def _pin_threads(workers: int) -> int:
+@contextlib.contextmanager
+def _pinned_threads(workers: int) -> Iterator[int]:
     """Workers use one BLAS thread each and share the cores for numba: cores // workers each.
 
-    A smaller ``NUMBA_NUM_THREADS`` set by the user is kept.  Returns the numba threads per worker.
+    A smaller ``NUMBA_NUM_THREADS`` set by the user is kept.  Yields the numba threads per worker;
+    the variables are put back on exit: left at the workers' value, ``NUMBA_NUM_THREADS`` would make
+    numba refuse this process's next compile (it re-reads the variable and cannot resize threads it
+    already runs).
     """
+    names = ("NUMBA_NUM_THREADS", *THREAD_VARS)
+    saved = {k: os.environ.get(k) for k in names}
     for var in THREAD_VARS:
         os.environ[var] = "1"
     n = max(1, _usable_cores() // max(1, workers))
@@ -278,7 +284,14 @@ def _pin_threads(workers: int) -> int:
         if _USER_NUMBA_THREADS is not None and 1 <= int(_USER_NUMBA_THREADS) < n:
             n = int(_USER_NUMBA_THREADS)
     os.environ["NUMBA_NUM_THREADS"] = str(n)
-    return n
+    try:
+        yield n
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
 
 
 def _start_method() -> str:
@@ -382,8 +395,16 @@ def _run_sweep(points: list[Point], grid: dict[str, list[Any]], directory: Path,
 
     interrupted = False
     try:
-        with _thread_env_restored():  # the pinning is the workers', not this process's after the sweep
-            _dispatch(todo, out_root, force, argv, executor, workers, scheduler, record)
+        if todo and executor == "local" and workers <= 1:
+            for p in todo:
+                if record(p, run_point(p.config, out_root, force, argv)):
+                    break
+        elif todo and executor == "local":
+            _run_pool(todo, out_root, force, argv, workers, record)
+        elif todo and executor == "dask":
+            _run_dask(todo, out_root, force, argv, workers, scheduler, record)
+        elif todo:
+            raise ValueError(f"unknown executor {executor!r}; use local or dask")
     except KeyboardInterrupt:
         interrupted = True
     with runs.deferred_interrupts() as pending:  # a second Ctrl-C must not lose the manifest
@@ -391,40 +412,6 @@ def _run_sweep(points: list[Point], grid: dict[str, list[Any]], directory: Path,
     if interrupted or pending:
         raise KeyboardInterrupt
     return summary
-
-
-def _dispatch(todo: list[Point], out_root: str, force: bool, argv: list[str] | None, executor: str, workers: int,
-              scheduler: str | None, record: Callable[[Point, dict[str, Any]], bool]) -> None:
-    """Run the points ``todo`` on the chosen executor, calling ``record`` as each one ends."""
-    if todo and executor == "local" and workers <= 1:
-        for p in todo:
-            if record(p, run_point(p.config, out_root, force, argv)):
-                break
-    elif todo and executor == "local":
-        _run_pool(todo, out_root, force, argv, workers, record)
-    elif todo and executor == "dask":
-        _run_dask(todo, out_root, force, argv, workers, scheduler, record)
-    elif todo:
-        raise ValueError(f"unknown executor {executor!r}; use local or dask")
-
-
-@contextlib.contextmanager
-def _thread_env_restored() -> Iterator[None]:
-    """Put back the thread variables that :func:`_pin_threads` sets for the workers.
-
-    Left changed, ``NUMBA_NUM_THREADS`` would make numba refuse this process's next compile
-    (it re-reads the variable and cannot resize threads it already runs).
-    """
-    names = ("NUMBA_NUM_THREADS", *THREAD_VARS)
-    saved = {k: os.environ.get(k) for k in names}
-    try:
-        yield
-    finally:
-        for k, v in saved.items():
-            if v is None:
-                os.environ.pop(k, None)
-            else:
-                os.environ[k] = v
 
 
 def _finish(points: list[Point], grid: dict[str, list[Any]], records: dict[int, dict[str, Any]], directory: Path,
@@ -462,43 +449,43 @@ def _run_pool(todo: list[Point], out_root: str, force: bool, argv: list[str], wo
     import signal
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
-    threads = _pin_threads(workers)
-    # a SIGKILLed sweep leaves the resource tracker to clean up; its leak warning is noise, not a problem
-    os.environ.setdefault("PYTHONWARNINGS", "ignore::UserWarning:multiprocessing.resource_tracker")
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context(_start_method()),
-                               initializer=_worker_init, initargs=(threads,))
-    futures = {}
-    try:
-        futures = {pool.submit(run_point, p.config, out_root, force, argv): p for p in todo}
-        stop = False
-        while futures and not stop:
-            finished, _ = wait(futures, return_when=FIRST_COMPLETED)
-            for f in finished:
-                p = futures.pop(f)
-                try:
-                    rec = f.result()
-                except Exception as exc:  # noqa: BLE001 - a crashed worker is a failed point
-                    rec = {"directory": p.directory, "status": "failed", "wall_time_s": 0.0,
-                           "error": f"{type(exc).__name__}: {' '.join(str(exc).split())[:300]}"}
-                stop = record(p, rec) or stop
-    except BaseException:
-        procs = list((getattr(pool, "_processes", None) or {}).values())
-        pool.shutdown(wait=False, cancel_futures=True)
-        for proc in procs:  # a running point removes its partial file and lock on SIGTERM
-            with contextlib.suppress(OSError, ValueError):
-                os.kill(proc.pid, signal.SIGTERM)
-        deadline = time.monotonic() + 3.0  # a worker inside a compiled kernel serves the signal only after it
-        killed = set()
-        for proc in procs:
-            proc.join(max(0.0, deadline - time.monotonic()))
-            if proc.is_alive():  # inside a long compiled kernel: it cannot clean up, so clean up after it
-                proc.kill()
-                proc.join(5.0)
-                killed.add(proc.pid)
-        if killed:
-            _clear_after(killed, todo)
-        raise
-    pool.shutdown(wait=True, cancel_futures=True)
+    with _pinned_threads(workers) as threads:
+        # a SIGKILLed sweep leaves the resource tracker to clean up; its leak warning is noise, not a problem
+        os.environ.setdefault("PYTHONWARNINGS", "ignore::UserWarning:multiprocessing.resource_tracker")
+        pool = ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context(_start_method()),
+                                   initializer=_worker_init, initargs=(threads,))
+        futures = {}
+        try:
+            futures = {pool.submit(run_point, p.config, out_root, force, argv): p for p in todo}
+            stop = False
+            while futures and not stop:
+                finished, _ = wait(futures, return_when=FIRST_COMPLETED)
+                for f in finished:
+                    p = futures.pop(f)
+                    try:
+                        rec = f.result()
+                    except Exception as exc:  # noqa: BLE001 - a crashed worker is a failed point
+                        rec = {"directory": p.directory, "status": "failed", "wall_time_s": 0.0,
+                               "error": f"{type(exc).__name__}: {' '.join(str(exc).split())[:300]}"}
+                    stop = record(p, rec) or stop
+        except BaseException:
+            procs = list((getattr(pool, "_processes", None) or {}).values())
+            pool.shutdown(wait=False, cancel_futures=True)
+            for proc in procs:  # a running point removes its partial file and lock on SIGTERM
+                with contextlib.suppress(OSError, ValueError):
+                    os.kill(proc.pid, signal.SIGTERM)
+            deadline = time.monotonic() + 3.0  # a worker inside a compiled kernel serves the signal only after it
+            killed = set()
+            for proc in procs:
+                proc.join(max(0.0, deadline - time.monotonic()))
+                if proc.is_alive():  # inside a long compiled kernel: it cannot clean up, so clean up after it
+                    proc.kill()
+                    proc.join(5.0)
+                    killed.add(proc.pid)
+            if killed:
+                _clear_after(killed, todo)
+            raise
+        pool.shutdown(wait=True, cancel_futures=True)
 
 
 def _run_dask(todo: list[Point], out_root: str, force: bool, argv: list[str], workers: int, scheduler: str | None,
@@ -507,14 +494,15 @@ def _run_dask(todo: list[Point], out_root: str, force: bool, argv: list[str], wo
         from distributed import Client, LocalCluster, as_completed
     except ImportError:  # pragma: no cover - depends on the install
         raise RuntimeError("the dask executor needs the dask extra: pip install 'bridgesim[dask]'") from None
-    cluster = None
-    if scheduler:
-        client = Client(scheduler)
-    else:
-        _pin_threads(workers)
-        cluster = LocalCluster(n_workers=max(1, workers), threads_per_worker=1, processes=True, dashboard_address=None)
-        client = Client(cluster)
-    try:
+    with contextlib.ExitStack() as stack:  # closed in reverse: the client, the cluster, the pinned thread variables
+        if scheduler:
+            client = Client(scheduler)
+        else:
+            stack.enter_context(_pinned_threads(workers))
+            cluster = LocalCluster(n_workers=max(1, workers), threads_per_worker=1, processes=True, dashboard_address=None)
+            stack.callback(cluster.close)
+            client = Client(cluster)
+        stack.callback(client.close)
         futures = client.map(run_point, [p.config for p in todo], out=out_root, force=force, argv=argv, pure=False)
         index = {f.key: p for f, p in zip(futures, todo)}
         for f in as_completed(futures):
@@ -527,10 +515,6 @@ def _run_dask(todo: list[Point], out_root: str, force: bool, argv: list[str], wo
                 for g in futures:
                     g.cancel()
                 break
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
 
 
 def combine(points: list[Point], grid: dict[str, list[Any]], records: dict[int, dict[str, Any]], directory: Path) -> None:

@@ -109,12 +109,18 @@ def test_worker_threads_are_the_cores_shared_out_and_a_smaller_user_value_is_kep
     monkeypatch.setattr(sw, "_USER_NUMBA_THREADS", None)
     for var in ("NUMBA_NUM_THREADS", *sw.THREAD_VARS):
         monkeypatch.delenv(var, raising=False)
-    assert [sw._pin_threads(w) for w in (1, 2, 3, 8, 16)] == [8, 4, 2, 1, 1]
-    assert os.environ["NUMBA_NUM_THREADS"] == "1" and os.environ["OMP_NUM_THREADS"] == "1"
+
+    def pinned(workers: int) -> int:
+        with sw._pinned_threads(workers) as n:
+            assert os.environ["NUMBA_NUM_THREADS"] == str(n) and os.environ["OMP_NUM_THREADS"] == "1"
+        assert "NUMBA_NUM_THREADS" not in os.environ and "OMP_NUM_THREADS" not in os.environ  # put back
+        return n
+
+    assert [pinned(w) for w in (1, 2, 3, 8, 16)] == [8, 4, 2, 1, 1]
     monkeypatch.setattr(sw, "_USER_NUMBA_THREADS", "3")
-    assert [sw._pin_threads(w) for w in (1, 2, 4)] == [3, 3, 2]  # never more than the user asked for
+    assert [pinned(w) for w in (1, 2, 4)] == [3, 3, 2]  # never more than the user asked for
     monkeypatch.setattr(sw, "_USER_NUMBA_THREADS", "lots")
-    assert sw._pin_threads(2) == 4
+    assert pinned(2) == 4
 
 
 def test_cli_sweep_workers_fork_share_the_cores_and_reproduce_the_serial_points(girder_config, tmp_path):
