@@ -195,6 +195,19 @@ class Iso8608:
         return np.ascontiguousarray(z), np.ascontiguousarray(zp)
 
 
+def _cosine_shape(x, realisations: int, height: float, length: float, position: float,
+                  k: float) -> tuple[NDArray, NDArray]:
+    """(r, r') of ``r = (h/2)(1 - cos(k s))``, ``s = (x - x_0)/l`` clipped to [0, 1], each of shape (realisations, len(x)).
+
+    ``k = 2 pi`` is a bump (back to 0), ``k = pi`` a ramp (constant ``h`` after it); both are C1.
+    """
+    s = np.clip((np.asarray(x, float) - position) / length, 0.0, 1.0)
+    inside = (s > 0) & (s < 1)
+    z = 0.5 * height * (1 - np.cos(k * s))
+    zp = np.where(inside, 0.5 * height * (k / length) * np.sin(k * s), 0.0)
+    return tuple(np.repeat(a[None, :], realisations, axis=0) for a in (z, zp))
+
+
 @dataclass(frozen=True)
 class Bump:
     r"""Cosine bump of ``height`` [m] and ``length`` [m] from ``position`` [m].
@@ -209,11 +222,7 @@ class Bump:
 
     def sample(self, x, realisations: int, seed=None, first: int = 0) -> tuple[NDArray, NDArray]:
         """(r, r') at ``x``, shape (realisations, len(x)) (every row alike)."""
-        s = np.clip((np.asarray(x, float) - self.position) / self.length, 0.0, 1.0)
-        inside = (s > 0) & (s < 1)
-        z = 0.5 * self.height * (1 - np.cos(2 * math.pi * s))
-        zp = np.where(inside, 0.5 * self.height * (2 * math.pi / self.length) * np.sin(2 * math.pi * s), 0.0)
-        return tuple(np.repeat(a[None, :], realisations, axis=0) for a in (z, zp))
+        return _cosine_shape(x, realisations, self.height, self.length, self.position, 2 * math.pi)
 
 
 @dataclass(frozen=True)
@@ -226,11 +235,7 @@ class Ramp:
 
     def sample(self, x, realisations: int, seed=None, first: int = 0) -> tuple[NDArray, NDArray]:
         """(r, r') at ``x``, shape (realisations, len(x)) (every row alike)."""
-        s = np.clip((np.asarray(x, float) - self.position) / self.length, 0.0, 1.0)
-        inside = (s > 0) & (s < 1)
-        z = 0.5 * self.height * (1 - np.cos(math.pi * s))
-        zp = np.where(inside, 0.5 * self.height * (math.pi / self.length) * np.sin(math.pi * s), 0.0)
-        return tuple(np.repeat(a[None, :], realisations, axis=0) for a in (z, zp))
+        return _cosine_shape(x, realisations, self.height, self.length, self.position, math.pi)
 
 
 @dataclass(frozen=True)
