@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -31,6 +33,15 @@ def girder_config(tmp_path: Path):
         return path
 
     return make
+
+
+@pytest.fixture
+def other_process():
+    """A live process that is not bridgesim (a lock naming it is held, not stale)."""
+    proc = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    yield proc
+    proc.kill()
+    proc.wait()
 
 
 #: ``python -c`` program: the bridgesim CLI whose HDF5 writer sleeps after each variable, so that a test can

@@ -102,14 +102,6 @@ def _sweep_args(cfg: Path) -> list[str]:
     return ["sweep", str(cfg), "--grid", "load.speed=0.2,0.3"]
 
 
-@pytest.fixture
-def other_process():
-    proc = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
-    yield proc
-    proc.kill()
-    proc.wait()
-
-
 def _fast(girder_config) -> Path:
     return girder_config(analysis={"kind": "time_history", "output_every": 10}, solver={"kind": "rk4", "dt": 0.1, "t_end": 30.0})
 

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
+from bad_input import assert_validate_with
 
 from bridgesim.config import validate
 from bridgesim.experiments import check, run_analysis
@@ -85,15 +84,7 @@ def test_runnable_problems_name_their_key(analysis, load, key):
 def test_bad_railway_input_exits_2_naming_the_key(tmp_path, setting, key):
     cfg = yaml.safe_load((ROOT / "configs" / "railway_hslm.yaml").read_text())
     cfg["analysis"]["speeds"] = {"start": 60.0, "stop": 61.0, "num": 2}
-    p = tmp_path / "c.yaml"
-    p.write_text(yaml.safe_dump(cfg))
-    r = subprocess.run([sys.executable, "-m", "bridgesim", "validate", str(p), "--set", setting],
-                       capture_output=True, text=True, timeout=300)
-    if key is None:
-        assert r.returncode == 0, r.stderr
-    else:
-        assert r.returncode == 2, r.stderr
-        assert key in r.stderr and "Traceback" not in r.stderr
+    assert_validate_with(cfg, tmp_path, setting, key)
 
 
 def test_the_shipped_railway_config_validates():

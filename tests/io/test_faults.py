@@ -187,14 +187,6 @@ def _lock_of(pid: int, **extra) -> str:
     return json.dumps({"pid": pid, "start": runs._start_time(pid), "host": socket.gethostname(), **extra})
 
 
-@pytest.fixture
-def other_process():
-    proc = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
-    yield proc
-    proc.kill()
-    proc.wait()
-
-
 @pytest.mark.parametrize(("content", "taken"), [
     ("", False),                       # empty: not a lock bridgesim writes (refused, clear message)
     ("garbage", False),
