@@ -166,7 +166,6 @@ def basin_map(s: model.PasternakSystem, rows: np.ndarray, theta0: np.ndarray, y0
     pts = basin.grid(theta0, y0)
     P = pts.shape[0]
     runs = [pts]
-    cells = np.zeros(0, dtype=np.int64)
     if perturbation > 0:
         rng = np.random.default_rng(seed)
         cells = basin.uncertainty_cells(P, rng)  # every cell (no draw) up to 4096 cells
@@ -180,7 +179,7 @@ def basin_map(s: model.PasternakSystem, rows: np.ndarray, theta0: np.ndarray, y0
     m = basin.metrics(lab, None, box)
     if perturbation <= 0:
         return lab, m, None
-    unc, err = basin.uncertain_fraction_sampled(labels[:P][cells], labels[P:])
+    unc, err = basin.uncertain_fraction_sampled(labels[cells], labels[P:])
     return lab, replace(m, uncertain_fraction=unc), basin.uncertain_fraction_stderr(err, cells.size, P)
 
 
