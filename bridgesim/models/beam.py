@@ -116,6 +116,14 @@ def vbi_additional_damping(span: float) -> float:
     return (0.0187 * L - 0.00064 * L**2) / (1.0 - 0.0441 * L - 0.0044 * L**2 + 0.000255 * L**3) / 100.0
 
 
+class BeamModesError(ValueError):
+    """The modes of this beam cannot be computed; ``key`` is the config key to change (e.g. ``model.spans``)."""
+
+    def __init__(self, key: str, message: str):
+        self.key = key
+        super().__init__(message)
+
+
 @dataclass(frozen=True)
 class BeamParameters:
     """Physical data of the beam (the ``model:`` section of ``kind: beam``).
@@ -363,30 +371,72 @@ def _det(beta1: float, L, EI, m) -> float:
     return float(np.linalg.det(characteristic_matrix(beta1, L, EI, m)))
 
 
-def _continuous_wavenumbers(L: np.ndarray, EI: np.ndarray, m: np.ndarray, n: int) -> np.ndarray:
-    """The n lowest beta_1 roots of det M = 0: FE estimates, bracketed and refined with Brent's method."""
-    from scipy.optimize import brentq
+def _smallest_singular_ratio(beta1: float, L, EI, m) -> float:
+    """sigma_min / sigma_max of M(beta_1): zero at a root, whatever the sign behaviour of the determinant."""
+    s = np.linalg.svd(characteristic_matrix(beta1, L, EI, m), compute_uv=False)
+    return float(s[-1] / s[0])
 
+
+def _root_in_window(est: float, a: float, b: float, L, EI, m) -> float:
+    """The root of det M in the window ``(a, b)`` around the FE estimate ``est`` (wavenumbers of span 1 [1/m]).
+
+    A sign change of the determinant is sought in brackets growing around ``est`` (both sides: the FE frequency
+    is an upper bound in exact arithmetic only, and ``eigh`` rounds the low modes by about 1e-9) and refined
+    with Brent's method.  Where the determinant touches zero without changing sign (a root of even
+    multiplicity), the smallest singular value of M, which vanishes at every root, is minimised instead.
+    """
+    from scipy.optimize import brentq, minimize_scalar
+
+    for frac in (1e-9, 1e-7, 1e-5, 1e-3, 1e-2, 0.1, 1.0):
+        lo, hi = max(est * (1 - frac), a), min(est * (1 + frac), b)
+        f_lo, f_hi = _det(lo, L, EI, m), _det(hi, L, EI, m)
+        if f_lo == 0.0:
+            return lo
+        if f_hi == 0.0:
+            return hi
+        if f_lo * f_hi < 0:
+            return brentq(_det, lo, hi, args=(L, EI, m), xtol=1e-15, rtol=1e-15, maxiter=200)
+        if lo <= a and hi >= b:
+            break
+    r = minimize_scalar(_smallest_singular_ratio, bounds=(a, b), args=(L, EI, m), method="bounded",
+                        options={"xatol": 1e-15 * b, "maxiter": 500})
+    if r.fun > 1e-8:
+        raise BeamModesError("model.spans", f"no natural frequency found near beta = {est:.6g} 1/m (smallest singular ratio "
+                         f"{r.fun:.1e}): the span lengths are too disparate for the characteristic equation")
+    return float(r.x)
+
+
+def _continuous_wavenumbers(L: np.ndarray, EI: np.ndarray, m: np.ndarray, n: int) -> np.ndarray:
+    """The n lowest beta_1 roots of det M = 0: FE estimates, each root sought in its own window.
+
+    The window of root i runs from the midpoint of the FE estimates i-1, i (or from half the first estimate)
+    to the midpoint of estimates i, i+1, so that it holds one root while the estimates are closer to their
+    roots than to each other; a root of even multiplicity of the determinant (which the sign-change test
+    misses) is found through the smallest singular value of M.
+
+    Raises
+    ------
+    ValueError
+        If a window holds no root (estimates too coarse for the layout).
+    """
     to_beta = lambda w: (w * w * m[0] / EI[0]) ** 0.25  # noqa: E731
     # elements per span: >= 12 per half-wave of the n-th mode (beta_j L_j / pi half-waves), at least 24
     w_guess = _fe_frequencies(L, EI, m, n, np.full(L.size, 24))
     be = _wavenumbers(to_beta(w_guess[-1]), EI, m)
     per_span = np.maximum(24, np.ceil(12 * (be * L / math.pi + 1))).astype(int)
     est = to_beta(_fe_frequencies(L, EI, m, n + 1, per_span))
+    if not (np.all(np.isfinite(est)) and np.all(est > 0) and np.all(np.diff(est) > 0)):
+        # the element stiffnesses EI/h^3 of very short and very long spans differ by ~1e12 or more: eigh rounds to 0
+        raise BeamModesError("model.spans", f"the spans are too disparate for the modal solution (shortest / longest "
+                             f"= {L.min() / L.max():.2g}): a span that short acts as a clamped support; model it as one "
+                             "span, or give spans within a ratio of about 1:200")
+    if est.size < n + 1:  # the FE model has fewer free DOFs than modes asked: extrapolate one window
+        est = np.append(est, 2 * est[-1])
     roots = np.empty(n)
-    lo_bound = 0.0
     for i in range(n):
-        # conforming FE frequencies are upper bounds: the root lies just below est[i], above the previous root
-        hi = est[i] * (1 + 1e-9)
-        floor = max(lo_bound, est[i - 1] if i > 0 else 0.5 * est[0])
-        for frac in (1e-6, 1e-4, 1e-3, 1e-2, 0.1, 1.0):
-            lo = max(est[i] * (1 - frac), floor)
-            if _det(lo, L, EI, m) * _det(hi, L, EI, m) < 0:
-                break
-        else:
-            raise RuntimeError(f"continuous beam: mode {i + 1} could not be bracketed near beta = {est[i]:.6g} 1/m")
-        roots[i] = brentq(_det, lo, hi, args=(L, EI, m), xtol=1e-15, rtol=1e-15, maxiter=200)
-        lo_bound = roots[i] * (1 + 1e-12)
+        a = 0.5 * est[0] if i == 0 else max(0.5 * (est[i - 1] + est[i]), roots[i - 1] * (1 + 1e-12))
+        b = 0.5 * (est[i] + est[i + 1])
+        roots[i] = _root_in_window(float(est[i]), float(a), float(b), L, EI, m)
     return roots
 
 
