@@ -232,6 +232,13 @@ cases:
     quantity: {compute: beam_frequencies, args: {spans: [20.0, 20.0], bending_stiffness: 4.053e10, mass_per_length: 25000.0, n: 4}, description: "f_1 .. f_4 of bridgesim.models.beam (Hz)"}
     reference: {kind: closed_form, source: "antisymmetric modes lambda L = k pi, symmetric modes tan(lambda L) = tanh(lambda L) (Blevins 1979, Table 8-1), roots by scipy brentq", function: two_span_frequencies, args: {span: 20.0, bending_stiffness: 4.053e10, mass_per_length: 25000.0, n: 4}}
     tolerance: {metric: rel, value: 1.0e-6}
+  - name: beam_five_equal_span_frequencies
+    group: railway
+    title: The 30 lowest natural frequencies of a beam continuous over five equal 15 m spans
+    quantity: {compute: beam_frequencies, args: {spans: [15.0, 15.0, 15.0, 15.0, 15.0], bending_stiffness: 2.0e10, mass_per_length: 15000.0, n: 30}, description: "f_1 .. f_30 of bridgesim.models.beam (Hz)"}
+    reference: {kind: closed_form, source: "dynamic stiffness of the support rotations, K11 + cos(k pi / N) K12 = 0, k = 0..N (Miles 1956), roots by scipy brentq", function: equal_span_frequencies, args: {span: 15.0, spans: 5, bending_stiffness: 2.0e10, mass_per_length: 15000.0, n: 30}}
+    tolerance: {metric: rel, value: 1.0e-9}
+    tests: [tests/models/test_beam.py::test_equal_spans_of_every_count_give_every_mode_up_to_30_against_the_dynamic_stiffness_roots]
   - name: railway_moving_force_fryba
     group: railway
     title: One axle force crossing an undamped 20 m span at 83 m/s (exact modal integration)

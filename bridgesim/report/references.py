@@ -274,6 +274,60 @@ def two_span_frequencies(span: float, bending_stiffness: float, mass_per_length:
     return lam**2 / (2 * np.pi * span**2) * math.sqrt(bending_stiffness / mass_per_length)
 
 
+def equal_span_frequencies(span: float, spans: int, bending_stiffness: float, mass_per_length: float,
+                           n: int = 4) -> np.ndarray:
+    r"""Natural frequencies of an Euler-Bernoulli beam continuous over ``spans`` equal spans on pinned supports.
+
+    The dynamic stiffness method: each span, its deflections held at both supports, has the rotational dynamic
+    stiffnesses
+
+    .. math::
+        K_{11} = \frac{EI}{L}\lambda\frac{\cosh\lambda\sin\lambda - \sinh\lambda\cos\lambda}{1 - \cosh\lambda\cos\lambda},
+        \qquad
+        K_{12} = \frac{EI}{L}\lambda\frac{\sinh\lambda - \sin\lambda}{1 - \cosh\lambda\cos\lambda},
+
+    and the tridiagonal system of the N + 1 support rotations of N equal spans is singular where
+    :math:`K_{11} + \cos(k\pi/N)\,K_{12} = 0`, k = 0..N (Miles 1956, "Vibrations of beams on many supports",
+    J. Eng. Mech. Div. ASCE 82). The families k = 0 and k = N give the simply supported roots
+    :math:`\lambda = j\pi`, k = 1..N-1 the other N - 1 roots of each band. The zeros of the dropped denominator,
+    :math:`\cos\lambda\cosh\lambda = 1` (the clamped-clamped span), are not modes. Written with
+    :math:`e^{-\lambda}` scaling so that nothing overflows; roots by a sign scan and brentq.
+
+    Parameters
+    ----------
+    span : float, m (each span)
+    spans : int, number of equal spans N >= 1
+    bending_stiffness, mass_per_length : float, N m^2 and kg/m
+    n : int, number of frequencies
+
+    Returns
+    -------
+    ndarray, shape (n,), Hz, ascending
+    """
+    from scipy.optimize import brentq
+
+    def g(lam: float, c: float) -> float:
+        e = math.exp(-lam)
+        ch, sh = (1 + e * e) / 2, (1 - e * e) / 2
+        return ch * math.sin(lam) - sh * math.cos(lam) + c * (sh - e * math.sin(lam))
+
+    def clamped(lam: float) -> float:
+        e = math.exp(-lam)
+        return e - (1 + e * e) / 2 * math.cos(lam)
+
+    grid = np.linspace(0.5, (n // spans + 2) * math.pi, 2000 * (n // spans + 2))
+    lam: list[float] = []
+    for k in range(spans + 1):
+        c = math.cos(k * math.pi / spans)
+        vals = np.array([g(x, c) for x in grid])
+        for i in np.flatnonzero(vals[:-1] * vals[1:] < 0):
+            r = brentq(g, grid[i], grid[i + 1], args=(c,), xtol=1e-14)
+            if abs(clamped(r)) > 1e-8 and not any(abs(r - o) < 1e-9 for o in lam):
+                lam.append(r)
+    out = np.sort(np.asarray(lam))[:n]
+    return out**2 / (2 * np.pi * span**2) * math.sqrt(bending_stiffness / mass_per_length)
+
+
 def sprung_mass_peak_deflection(span: float, bending_stiffness: float, mass_per_length: float, mass: float,
                                 stiffness: float, speed: float, point: float, modes: int = 10,
                                 gravity: float = 9.80665) -> float:
@@ -349,6 +403,7 @@ REFERENCES = {
     "duffing_viscous_threshold": duffing_viscous_threshold,
     "manifold_splitting_threshold": manifold_splitting_threshold,
     "two_span_frequencies": two_span_frequencies,
+    "equal_span_frequencies": equal_span_frequencies,
     "fryba_moving_force_peak": fryba_moving_force_peak,
     "sprung_mass_peak_deflection": sprung_mass_peak_deflection,
     "iso8608_variance": iso8608_variance,

@@ -183,50 +183,16 @@ def test_missing_damping_names_the_keys():
         beam_modes(BeamParameters(spans=(10.0,), bending_stiffness=EI, mass_per_length=M, damping=None))
 
 
-def _equal_span_lambdas(n_spans: int, count: int) -> np.ndarray:
-    r"""The lowest ``count`` lambda = beta L of ``n_spans`` equal pinned spans, by the dynamic stiffness method.
-
-    Each span, deflections held at both supports, has the rotational dynamic stiffnesses
-    :math:`K_{11} = \frac{EI}{L}\lambda\frac{\cosh\lambda\sin\lambda - \sinh\lambda\cos\lambda}{1 - \cosh\lambda\cos\lambda}`
-    and :math:`K_{12} = \frac{EI}{L}\lambda\frac{\sinh\lambda - \sin\lambda}{1 - \cosh\lambda\cos\lambda}`; the
-    assembled tridiagonal system of the support rotations of a periodic beam has the solutions
-    :math:`K_{11} + \cos(k\pi/N) K_{12} = 0`, k = 0..N (Miles 1956, Vibrations of beams on many supports); the
-    families k = 0 and k = N give the simply supported roots j pi alone, k = 1..N-1 the other N - 1 of each band.
-    The clamped-clamped roots of :math:`1 - \cosh\lambda\cos\lambda` are the zeros of the dropped denominator,
-    not modes.  Written with e^{-lambda} scaling so that nothing overflows.  Independent of the transfer matrix.
-    """
-    from scipy.optimize import brentq
-
-    def g(lam: float, c: float) -> float:
-        e = math.exp(-lam)
-        ch, sh = (1 + e * e) / 2, (1 - e * e) / 2
-        return ch * math.sin(lam) - sh * math.cos(lam) + c * (sh - e * math.sin(lam))
-
-    def clamped(lam: float) -> float:
-        e = math.exp(-lam)
-        return e - (1 + e * e) / 2 * math.cos(lam)
-
-    top = (count // n_spans + 2) * math.pi
-    grid = np.linspace(0.5, top, 40_000)
-    out = []
-    for k in range(0, n_spans + 1):
-        c = math.cos(k * math.pi / n_spans)
-        vals = np.array([g(x, c) for x in grid])
-        for i in np.flatnonzero(vals[:-1] * vals[1:] < 0):
-            r = brentq(g, grid[i], grid[i + 1], args=(c,), xtol=1e-14)
-            if abs(clamped(r)) > 1e-8 and not any(abs(r - o) < 1e-9 for o in out):
-                out.append(r)
-    return np.sort(out)[:count]
-
-
 @pytest.mark.parametrize("n_spans", [2, 3, 4, 5])
 def test_equal_spans_of_every_count_give_every_mode_up_to_30_against_the_dynamic_stiffness_roots(n_spans):
     """Two to five equal spans (the commonest continuous bridge, issue 26): the antisymmetric mode of each band is
     the simply supported span's, lambda = j pi; the FE estimate of it lies below the root by eigh's round-off, which
     a one-sided bracket missed on some machines.  Every count of modes up to 30 must solve, and agree with the
-    dynamic-stiffness roots."""
+    dynamic-stiffness roots of bridgesim.report.references (independent of the transfer matrix)."""
+    from bridgesim.report.references import equal_span_frequencies
+
     L = 15.0
-    ref = _equal_span_lambdas(n_spans, 30)
+    ref = np.sqrt(2 * math.pi * equal_span_frequencies(L, n_spans, EI, M, 30) / math.sqrt(EI / (M * L**4)))
     for modes in (1, 2, 3, 8, 12, 13, 20, 29, 30):
         b = beam_modes(BeamParameters(spans=(L,) * n_spans, bending_stiffness=EI, mass_per_length=M, modes=modes))
         lam = np.sqrt(b.omega / math.sqrt(EI / (M * L**4)))
