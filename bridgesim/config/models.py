@@ -13,7 +13,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 
 from bridgesim.config.base import Section
-from bridgesim.models.thesis_tables import TableIII as _T3  # Table III lives once, numpy-free
+from bridgesim.thesis_tables import TableIII as _T3  # Table III lives once, numpy-free
 
 
 class GirderPhysical(Section):

@@ -41,7 +41,7 @@ import numpy as np
 from numba import njit
 
 from bridgesim.fastmath import fast_sin
-from bridgesim.models.thesis_tables import TableIII
+from bridgesim.thesis_tables import TableIII
 
 __all__ = [
     "PARAMS",

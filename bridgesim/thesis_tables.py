@@ -1,7 +1,8 @@
 """Data tables of the thesis, once, without the numeric stack (the config schemas take their defaults here).
 
-Kept free of numpy and numba so that ``bridgesim.config`` can import it while ``bridgesim --help``
-and config validation stay light; the physics that uses the tables is in the model modules
+Kept free of numpy and numba, and outside ``bridgesim.models``, so that ``bridgesim.config`` imports nothing of
+the physics while ``bridgesim --help`` and config validation stay light; the physics that uses the tables is in the
+model modules
 (:class:`TableIII` is re-exported by :mod:`bridgesim.models.cable_stayed`).
 """
 
