@@ -15,6 +15,25 @@ if TYPE_CHECKING:  # numpy is imported on use: reusing a complete run needs none
     import numpy as np
 
 
+class KeyedValueError(ValueError):
+    """A validator's error about one key inside its section, e.g. ``KeyedValueError("speeds.start", "...")``.
+
+    Raised from a model validator (which pydantic places at the section), it lets the config loader report the
+    dotted key of the field at fault instead of the section (:func:`bridgesim.config.loader.validate`).
+
+    Parameters
+    ----------
+    at : str
+        Dotted key relative to the section that validates (``"bending_stiffness"``, ``"speeds.start"``).
+    message : str
+        What is wrong and how to fix it.
+    """
+
+    def __init__(self, at: str, message: str):
+        self.at = at
+        super().__init__(message)
+
+
 class Section(BaseModel):
     """Base of every config section: strict keys, validated assignment, finite numbers.
 

@@ -412,7 +412,8 @@ def validate(data: dict[str, Any], *, lines: dict[str, int] | None = None, sourc
     except ValidationError as exc:
         problems = []
         for err in exc.errors():
-            key = _dotted(tuple(err["loc"]), data)
+            at = getattr(err.get("ctx", {}).get("error"), "at", "")  # a KeyedValueError names its key in the section
+            key = _dotted(tuple(err["loc"]) + tuple(at.split(".") if at else ()), data)
             if err.get("type") == "union_tag_invalid":
                 key = f"{key}.kind" if key else "kind"
             from_set = any(key == k or key.startswith(k + ".") or k.startswith(key + ".") for k in override_keys) and key != ""
