@@ -95,22 +95,51 @@ def hslm_a(name: str) -> Train:
 
 
 def expand_names(names: list[str]) -> list[str]:
-    """Expand ``"HSLM-A"`` to the ten trains; keep order, drop repeats.
+    """Canonical names of the built-in trains: ``"HSLM-A"`` expands to the ten; keep order, drop repeats.
+
+    Names match whatever their case (``"hslm-a1"`` is ``"HSLM-A1"``, ``"hslm-a"`` the ten trains) and
+    surrounding blanks; the canonical spelling of Table E.1 is returned.
 
     Raises
     ------
     KeyError
         With the unknown name.
     """
+    canonical = {n.upper(): n for n in HSLM_NAMES}
     out: list[str] = []
     for n in names:
-        group = list(HSLM_NAMES) if n.upper() == "HSLM-A" else [n]
+        key = str(n).strip().upper()
+        if key == "HSLM-A":
+            group = list(HSLM_NAMES)
+        elif key in canonical:
+            group = [canonical[key]]
+        else:
+            raise KeyError(n)
         for g in group:
-            if g not in HSLM_A:
-                raise KeyError(g)
             if g not in out:
                 out.append(g)
     return out
+
+
+def check_axle_loads(loads) -> None:
+    """Refuse axle loads that are no train: each finite and >= 0 [N], and at least one positive.
+
+    Uplift is not a train, and a train of zero loads has no static deflection, so no phi'_dyn.
+
+    Raises
+    ------
+    ValueError
+        Naming the first bad axle (1-based) and its value.
+    """
+    p = np.asarray(loads, dtype=float).ravel()
+    for i, P in enumerate(p):
+        if not np.isfinite(P):
+            raise ValueError(f"axle {i + 1} of {p.size} has the load {P}: every axle load must be a finite number [N]")
+        if P < 0:
+            raise ValueError(f"axle {i + 1} of {p.size} has the load {P:g} N: axle loads act downwards and must be >= 0 "
+                             "(uplift is not a train)")
+    if p.size and not np.any(p > 0):
+        raise ValueError(f"all {p.size} axle loads are 0 N: a train needs at least one positive axle load")
 
 
 def custom_train(name: str, axles: list[tuple[float, float]] | np.ndarray, source: str = "inline axle list") -> Train:
@@ -128,14 +157,22 @@ def custom_train(name: str, axles: list[tuple[float, float]] | np.ndarray, sourc
     Raises
     ------
     ValueError
-        If the list is empty, not (n, 2), or positions decrease.
+        If the list is empty, not (n, 2), positions are not finite or decrease, or the loads fail
+        :func:`check_axle_loads` (not finite, negative, or all zero).
     """
     a = np.asarray(axles, dtype=float)
     if a.ndim != 2 or a.shape[1] != 2 or a.shape[0] < 1:
         raise ValueError("the axle list must be [[x_m, P_N], ...] with at least one axle")
+    if not np.all(np.isfinite(a[:, 0])):
+        i = int(np.flatnonzero(~np.isfinite(a[:, 0]))[0])
+        raise ValueError(f"axle {i + 1} of {a.shape[0]} has the position {a[i, 0]}: positions must be finite numbers [m]")
     order = np.argsort(a[:, 0], kind="stable")
     if np.any(order != np.arange(a.shape[0])):
         raise ValueError("axle positions must be in non-decreasing order")
+    try:
+        check_axle_loads(a[:, 1])
+    except ValueError as exc:
+        raise ValueError(f"{source}: {exc}") from None
     x = a[:, 0] - a[0, 0]
     return Train(name, x, a[:, 1].copy(), None, source)
 

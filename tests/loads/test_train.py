@@ -51,3 +51,34 @@ def test_csv_train_with_header(tmp_path):
     t = read_csv(p, "real")
     np.testing.assert_allclose(t.positions, [0, 3, 14.5])
     np.testing.assert_allclose(t.loads, [1.7e5, 1.7e5, 1.8e5])
+
+
+def test_train_names_match_in_any_case_and_are_stored_canonically():
+    assert expand_names(["hslm-a1", " Hslm-A10 "]) == ["HSLM-A1", "HSLM-A10"]
+    assert expand_names(["hslm-a"]) == list(HSLM_NAMES)
+    assert expand_names(["hslm-a3", "HSLM-A3"]) == ["HSLM-A3"]
+
+
+@pytest.mark.parametrize(("axles", "match"), [
+    ([[0.0, -1.0e5], [3.0, 1.0e5]], "axle 1 of 2 .* must be >= 0"),
+    ([[0.0, 0.0], [3.0, 0.0]], "all 2 axle loads are 0 N"),
+    ([[0.0, 1.0e5], [3.0, float("nan")]], "axle 2 of 2 .* finite"),
+    ([[0.0, 1.0e5], [3.0, float("inf")]], "axle 2 of 2 .* finite"),
+    ([[0.0, 1.0e5], [float("nan"), 1.0e5]], "axle 2 of 2 has the position nan"),
+])
+def test_custom_train_refuses_uplift_zero_and_non_finite_loads(axles, match):
+    with pytest.raises(ValueError, match=match):
+        custom_train("T", axles)
+
+
+def test_csv_train_with_a_nan_or_negative_load_is_refused_naming_the_file(tmp_path):
+    for i, bad in enumerate(["nan", "-170000"]):
+        p = tmp_path / f"t{i}.csv"
+        p.write_text(f"x_m,P_N\n0,170000\n3,{bad}\n")
+        with pytest.raises(ValueError, match=rf"t{i}\.csv: axle 2 of 2"):
+            read_csv(p, "real")
+
+
+def test_a_train_with_some_zero_axles_is_a_train():
+    t = custom_train("T", [[0.0, 0.0], [3.0, 1.0e5]])
+    np.testing.assert_allclose(t.loads, [0.0, 1.0e5])
