@@ -6,13 +6,34 @@ The linear beam (``model.kind: beam``), trains (``load.kind: train``), and the a
 
 from __future__ import annotations
 
-from typing import Literal
+import math
+from typing import Any, Literal
 
-from pydantic import Field, field_validator, model_validator
+from pydantic import Field, ValidationInfo, field_validator, model_validator
 
-from bridgesim.config.base import AnalysisSection, Range, Section
+from bridgesim.config.base import AnalysisSection, KeyedValueError, Range, Section
 
 BRIDGE_TYPES = ("steel_composite", "prestressed_concrete", "reinforced_concrete")
+
+#: most speeds a default sweep (40 m/s to 1.2 V in steps of analysis.speed_step) may hold; refused at validation
+MAX_DEFAULT_SPEEDS = 5000
+
+
+def _speed_count(line_speed: float, step: float, start: float = 40.0) -> float:
+    """:func:`default_speed_count` as a float, that may be inf (a line speed near the float limit)."""
+    x = (1.2 * line_speed - start) / step
+    if x <= 0:
+        return 1.0
+    return float(math.ceil(x - 1e-9) + 1) if math.isfinite(x) else math.inf
+
+
+def default_speed_count(line_speed: float, step: float, start: float = 40.0) -> int:
+    """Number of speeds of the regular grid from ``start`` to 1.2 ``line_speed``, spaced at most ``step`` [m/s].
+
+    One speed (1.2 V) when 1.2 V <= ``start``; the resonance refinement adds speeds to it
+    (:func:`bridgesim.analyses.railway.envelope.default_speeds`).
+    """
+    return int(_speed_count(line_speed, step, start))
 
 
 class BeamModel(Section):
@@ -37,25 +58,47 @@ class BeamModel(Section):
     @field_validator("spans")
     @classmethod
     def _positive_spans(cls, v: list[float]) -> list[float]:
-        if any(x <= 0 for x in v):
-            raise ValueError("every span length must be positive [m]")
+        bad = [i for i, x in enumerate(v) if x <= 0]
+        if bad:
+            raise ValueError(f"span {bad[0] + 1} of {len(v)} is {v[bad[0]]:g}: every span length must be positive [m]")
         return v
+
+    @field_validator("bending_stiffness", "mass_per_length", mode="before")
+    @classmethod
+    def _per_span(cls, v: Any, info: ValidationInfo) -> Any:
+        """One positive finite number, or a list of them with one per span: one message naming the key."""
+        key, unit = info.field_name, _UNITS[info.field_name]
+        vals = v if isinstance(v, (list, tuple)) else [v]
+        if not vals:
+            raise ValueError(f"give one value [{unit}] or one per span, not an empty list")
+        out = []
+        for i, x in enumerate(vals):
+            where = f"value {i + 1} of {len(vals)} is {x!r}: " if isinstance(v, (list, tuple)) else ""
+            try:
+                if isinstance(x, bool):
+                    raise TypeError
+                f = float(x)
+            except (TypeError, ValueError):
+                raise ValueError(f"{where}not a number: give {key} in {unit}, one value or one per span") from None
+            if not math.isfinite(f) or f <= 0:
+                raise ValueError(f"{where}must be a positive finite number [{unit}]")
+            out.append(f)
+        spans = info.data.get("spans")
+        if isinstance(v, (list, tuple)) and spans is not None and len(out) != len(spans):
+            raise ValueError(f"{len(out)} values for {len(spans)} spans: give one value, or one per span")
+        return out if isinstance(v, (list, tuple)) else out[0]
 
     @model_validator(mode="after")
     def _consistent(self) -> "BeamModel":
-        for key in ("bending_stiffness", "mass_per_length"):
-            v = getattr(self, key)
-            vals = v if isinstance(v, list) else [v]
-            if isinstance(v, list) and len(v) != len(self.spans):
-                raise ValueError(f"{key} has {len(v)} values for {len(self.spans)} spans: give one value, or one per span")
-            if any(x <= 0 for x in vals):
-                raise ValueError(f"{key} must be positive")
         if self.modes is not None and self.max_frequency is not None:
-            raise ValueError("give model.modes or model.max_frequency, not both")
+            raise KeyedValueError("max_frequency", "give model.modes or model.max_frequency, not both")
         if self.damping is None and self.bridge_type is None:
             raise ValueError("set model.damping (a ratio, e.g. 0.01) or model.bridge_type (one of "
                              + ", ".join(BRIDGE_TYPES) + ") for the EN 1991-2 Table 6.6 lower bound")
         return self
+
+
+_UNITS = {"bending_stiffness": "N m^2", "mass_per_length": "kg/m"}
 
 
 class TrainLoad(Section):
@@ -80,29 +123,36 @@ class TrainLoad(Section):
             return v
         from bridgesim.loads.train import HSLM_NAMES, expand_names
 
+        if not v:
+            raise ValueError("an empty list names no train: name trains (e.g. [HSLM-A1] or [HSLM-A] for all ten), "
+                             "or leave load.trains out")
         try:
             return expand_names(v)
         except KeyError as exc:
-            raise ValueError(f"unknown train {exc.args[0]!r}; built-in trains: 'HSLM-A', " + ", ".join(HSLM_NAMES)) from None
+            raise ValueError(f"unknown train {exc.args[0]!r}; built-in trains (any case): 'HSLM-A', "
+                             + ", ".join(HSLM_NAMES)) from None
 
     @field_validator("axles")
     @classmethod
     def _axles(cls, v: list[tuple[float, float]] | None) -> list[tuple[float, float]] | None:
         if v is None:
             return v
+        from bridgesim.loads.train import check_axle_loads
+
         if not v:
             raise ValueError("give at least one axle [x_m, P_N]")
         xs = [a[0] for a in v]
         if any(b < a for a, b in zip(xs, xs[1:])) or min(xs) < 0:
             raise ValueError("axle positions x_m must be >= 0 and in non-decreasing order (from the first axle)")
+        check_axle_loads([a[1] for a in v])
         return v
 
     @model_validator(mode="after")
     def _one_custom(self) -> "TrainLoad":
         if self.axles is not None and self.csv is not None:
-            raise ValueError("give the custom train as load.axles or load.csv, not both")
-        if self.trains is not None and self.name in self.trains:
-            raise ValueError(f"load.name {self.name!r} is also a built-in train name; choose another")
+            raise KeyedValueError("csv", "give the custom train as load.axles or load.csv, not both")
+        if self.trains is not None and self.name.upper() in (t.upper() for t in self.trains):
+            raise KeyedValueError("name", f"{self.name!r} is also a built-in train name; choose another")
         return self
 
 
@@ -141,13 +191,28 @@ class SpeedSweep(_RailwayAnalysis):
     line_speed: float | None = Field(None, gt=0, description="maximum line speed V [m/s] (EN 1991-2 6.4.6.2: "
                                      "speeds up to 1.2 V; 200 km/h = 55.6 m/s)")
     speed_step: float = Field(10 / 3.6, gt=0, le=10 / 3.6, description="largest step of the default speeds [m/s] "
-                              "(at most 10 km/h)")
+                              "(at most 10 km/h; the sweep may hold at most 5000 speeds)")
     refine: bool = Field(True, description="add speeds around each resonance v = f_n D / i of the default grid")
 
     @model_validator(mode="after")
     def _speeds(self) -> "SpeedSweep":
         if self.speeds is None and self.line_speed is None:
             raise ValueError("give analysis.line_speed (the maximum line speed, m/s) or analysis.speeds {start, stop, num}")
-        if self.speeds is not None and min(self.speeds.start, self.speeds.stop) <= 0:
-            raise ValueError("analysis.speeds must be positive [m/s]")
+        if self.speeds is not None:
+            for end in ("start", "stop"):
+                if getattr(self.speeds, end) <= 0:
+                    raise KeyedValueError(f"speeds.{end}", f"train speeds must be positive [m/s] (got "
+                                          f"{getattr(self.speeds, end):g})")
+        elif (n := _speed_count(self.line_speed, self.speed_step)) > MAX_DEFAULT_SPEEDS:
+            fit = (1.2 * self.line_speed - 40.0) / (MAX_DEFAULT_SPEEDS - 1)
+            if fit > 10 / 3.6:
+                vmax = (40.0 + (MAX_DEFAULT_SPEEDS - 1) * 10 / 3.6) / 1.2
+                raise KeyedValueError("line_speed", f"{self.line_speed:.6g} m/s needs more than the {MAX_DEFAULT_SPEEDS} "
+                                      "speeds a sweep may hold even at the largest analysis.speed_step (10 km/h): give "
+                                      f"a line speed of at most {math.floor(vmax)} m/s, or analysis.speeds")
+            e = 10.0 ** (math.floor(math.log10(fit)) - 2)
+            fit = math.ceil(fit / e * (1 - 1e-12)) * e  # three significant figures, rounded up so that it fits
+            raise KeyedValueError("speed_step", f"{self.speed_step:g} m/s gives {n:.4g} speeds from "
+                                  "40 m/s to 1.2 x analysis.line_speed, more than the "
+                                  f"{MAX_DEFAULT_SPEEDS} a sweep may hold: use a step of at least {fit:.3g} m/s")
         return self

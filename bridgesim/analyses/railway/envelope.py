@@ -12,7 +12,6 @@ sweep as one batch split across threads, and its maxima kept.  The EN 1991-2 qua
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -20,6 +19,7 @@ import numpy as np
 
 from bridgesim.analyses.railway import en1991
 from bridgesim.analyses.railway.passage import Sampling, resonance_speeds
+from bridgesim.config.railway import default_speed_count
 from bridgesim.loads.train import Train
 from bridgesim.models.beam import BeamModes, static_influence_line
 
@@ -28,28 +28,33 @@ def default_speeds(line_speed: float, step: float, frequencies: np.ndarray, coac
                    refine: bool = True, start: float = 40.0) -> np.ndarray:
     """EN 1991-2 6.4.6.2: speeds from 40 m/s to 1.2 V in steps of at most ``step``, refined near resonances.
 
-    Around each resonance speed v_r = f_n D / i in range (every mode kept, every coach length D of the trains),
-    five extra speeds v_r (1 + 0.005 k), k = -2..2, are added; speeds closer than 0.05 m/s are merged.
+    The regular grid from ``start`` to 1.2 V, spaced at most ``step``, is always kept whole, so that no two
+    consecutive speeds are further apart than ``step`` anywhere in the range.  Around each resonance speed
+    v_r = f_n D / i in range (every mode kept, every coach length D of the trains), five extra speeds
+    v_r (1 + 0.005 k), k = -2..2, are added, each only where it lies at least min(0.05 m/s, step / 2) from
+    every speed already kept.  When 1.2 V <= ``start`` the sweep is the one speed 1.2 V.
 
     Returns
     -------
     ndarray
-        Sorted speeds [m/s], spaced at least 0.05 m/s apart (the end points kept).
+        Sorted speeds [m/s], both ends included.
     """
     stop = 1.2 * line_speed
     if stop <= start:
         return np.array([stop])
-    num = int(math.ceil((stop - start) / step - 1e-9)) + 1
-    v = np.linspace(start, stop, num)
+    v = np.linspace(start, stop, default_speed_count(line_speed, step, start))
     if refine and coach_lengths:
+        gap = min(0.05, step / 2.0)
         vr = resonance_speeds(frequencies, coach_lengths, start, stop)
-        extra = (vr[:, None] * (1 + 0.005 * np.arange(-2, 3))[None]).ravel()
-        v = np.concatenate([v, extra[(extra >= start) & (extra <= stop)]])
-    v = np.sort(v)
-    keep = np.concatenate([[True], np.diff(v) > 0.05])
-    out = v[keep]
-    out[-1] = stop if out[-1] < stop else out[-1]
-    return out
+        extra = np.sort((vr[:, None] * (1 + 0.005 * np.arange(-2, 3))[None]).ravel())
+        kept: list[float] = []
+        for e in extra[(extra >= start) & (extra <= stop)]:
+            i = int(np.searchsorted(v, e))
+            near = min(abs(e - v[max(i - 1, 0)]), abs(e - v[min(i, v.size - 1)]))
+            if near >= gap and (not kept or e - kept[-1] >= gap):
+                kept.append(float(e))
+        v = np.sort(np.concatenate([v, kept]))
+    return v
 
 
 def static_maxima(params: Any, trains: list[Train], points: np.ndarray, step: float | None = None) -> np.ndarray:
@@ -120,6 +125,11 @@ class SweepResult:
         y = self.max_displacement.max(axis=1)
         with np.errstate(divide="ignore", invalid="ignore"):
             return np.where(self.static_displacement > 0, y / self.static_displacement - 1.0, np.nan)
+
+    def peaks_at_top_speed(self) -> list[str]:
+        """Names of the trains whose largest deck acceleration (at any point) lies at the top speed of the sweep."""
+        top = self.speed_of_max("acceleration").max(axis=1) >= self.speeds.max()
+        return [n for n, t in zip(self.trains, top) if t]
 
     def speed_of_max(self, which: str) -> np.ndarray:
         """Speed [m/s] at which each train's maximum occurs at each point, shape ``(n_trains, n_points)``."""

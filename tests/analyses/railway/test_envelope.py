@@ -60,3 +60,31 @@ def test_default_sampling_resolves_the_highest_mode():
     s = sampling(b)
     assert s.dt == pytest.approx(1 / (20 * b.frequencies.max()))
     assert s.tail == pytest.approx(2 / b.frequencies[0])
+
+
+@pytest.mark.parametrize("step", [1e-3, 0.01, 0.02, 0.049, 0.05, 0.1, 0.5, 10 / 3.6])
+def test_default_speeds_are_never_further_apart_than_the_step_whatever_the_step(step):
+    """The regular grid is kept whole: merging the resonance speeds never opens a gap (it did: 0.549 m/s at 0.5)."""
+    f = np.array([5.0, 7.81, 20.0, 25.3])
+    lengths = [18.0, 19.0, 20.0, 21.0, 22.0, 23.0, 24.0, 25.0, 26.0, 27.0]
+    v = default_speeds(50.0, step, f, lengths, refine=True)
+    assert v[0] == pytest.approx(40.0) and v[-1] == pytest.approx(60.0)
+    assert np.all(np.diff(v) > 0)
+    assert np.diff(v).max() <= step * (1 + 1e-9)
+    assert v.size >= (60.0 - 40.0) / step  # not collapsed to one speed (it was, for steps below 0.05 m/s)
+    vr = resonance_speeds(f, lengths, 40.0, 60.0)
+    near = np.abs(v[:, None] - vr[None]).min(axis=0)
+    assert near.max() <= min(0.05, step / 2)  # every resonance speed has a sweep speed next to it
+
+
+def test_default_speeds_below_the_40_m_s_start_are_the_one_speed_1p2_v():
+    np.testing.assert_allclose(default_speeds(30.0, 1.0, np.array([5.0]), [18.0]), [36.0])
+
+
+def test_trains_peaking_at_the_top_speed_are_named():
+    p = BeamParameters(spans=(20.0,), bending_stiffness=EI, mass_per_length=M, damping=0.01, modes=3)
+    b = beam_modes(p)
+    f1 = float(b.frequencies[0])
+    trains = [hslm_a("HSLM-A1"), hslm_a("HSLM-A3")]  # f1 D = 18 f1 lies inside the range, 20 f1 at its top
+    r = speed_sweep(b, p, trains, np.linspace(16 * f1, 20 * f1, 9), np.array([10.0]), Sampling(2e-3, 0.2))
+    assert r.peaks_at_top_speed() == ["HSLM-A3"]
