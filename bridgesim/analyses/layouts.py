@@ -615,17 +615,33 @@ def _mode_variables(modes: Any) -> tuple[Variable, dict[str, Variable]]:
     }
 
 
+def _train_variables(trains: Sequence[Any], dims: tuple[str, ...]) -> dict[str, Variable]:
+    """``train_length`` [m] (first to last axle) and ``axle_count`` [1] of each train (or of the one train)."""
+    length = np.array([t.length for t in trains], dtype=float)
+    count = np.array([t.n_axles for t in trains], dtype=np.int64)
+    if not dims:
+        length, count = length[0], count[0]
+    return {"train_length": Variable(dims, length, "m", "train length, first to last axle"),
+            "axle_count": Variable(dims, count, "1", "number of axles")}
+
+
 def envelope(r: Any, *, limit: float, track: str, governing: Mapping[str, Any], phi_prime: np.ndarray,
-             phi_double_prime: np.ndarray, maintenance: str, L_phi: float, n0: float, dynamic_required: bool,
-             dt: float, modes: Any, messages: Sequence[str] = ()) -> Result:
+             phi_double_prime: np.ndarray, maintenance: str, L_phi: float, n0: float, dynamic_required: str,
+             dt: float, modes: Any, messages: Sequence[str] = (), trains: Sequence[Any] = (),
+             spans: Sequence[float] = (), line_speed: float | None = None, line_speed_given: bool = True,
+             dynamic_reason: str = "") -> Result:
     """The ``envelope`` layout: maxima over (``train``, ``speed``, ``point``) with the EN 1991-2 quantities.
 
     Variables: ``max_displacement`` [m] and ``max_acceleration`` [m s-2] over (train, speed, point);
     ``static_displacement``, ``phi_dyn``, ``speed_of_max_displacement``, ``speed_of_max_acceleration`` over
-    (train, point); ``annex_c_phi_prime``, ``annex_c_phi_double_prime``, ``annex_c_dynamic_factor`` over speed;
+    (train, point); ``train_length`` [m] and ``axle_count`` [1] over train (when ``trains`` are given);
+    ``annex_c_phi_prime``, ``annex_c_phi_double_prime``, ``annex_c_dynamic_factor`` over speed;
     scalars ``acceleration_limit``, ``peak_acceleration``, ``acceleration_margin``, ``Phi_2``, ``Phi_3``;
     ``natural_frequency`` over mode.
-    The governing train, speed and margin are root attributes.
+    The governing train, speed and margin are root attributes; so are the EN 1991-2 6.4.4 verdict
+    (``dynamic_analysis_verdict``: ``required``, ``not assessed`` or ``not required``, with
+    ``dynamic_analysis_reason``; ``dynamic_analysis_required`` is 1, -1 or 0 for the same), the ``spans`` [m]
+    and the ``line_speed`` V [m/s] the checks used (``line_speed_source``: ``given`` or ``top speed / 1.2``).
 
     Parameters
     ----------
@@ -633,6 +649,10 @@ def envelope(r: Any, *, limit: float, track: str, governing: Mapping[str, Any], 
         The sweep.
     limit
         Peak deck acceleration limit [m/s^2].
+    dynamic_required
+        The verdict of :func:`bridgesim.analyses.railway.en1991.dynamic_analysis_required`.
+    trains : sequence of bridgesim.loads.train.Train
+        The trains of ``r``, in order (for their length and axle count).
     """
     from bridgesim.analyses.railway import en1991
 
@@ -649,6 +669,7 @@ def envelope(r: Any, *, limit: float, track: str, governing: Mapping[str, Any], 
         "phi_dyn": Variable(tp, r.phi_dyn, "1", "phi'_dyn = max|y_dyn / y_stat| - 1 (EN 1991-2 Eq. (6.14))"),
         "speed_of_max_displacement": Variable(tp, r.speed_of_max("displacement"), "m s-1", "speed of the largest deflection"),
         "speed_of_max_acceleration": Variable(tp, r.speed_of_max("acceleration"), "m s-1", "speed of the largest acceleration"),
+        **(_train_variables(trains, ("train",)) if trains else {}),
         "annex_c_phi_prime": Variable(tspp, phi_prime, "1", "phi' of a real train (EN 1991-2 Annex C, Eq. (C.2)-(C.3))"),
         "annex_c_phi_double_prime": Variable(tspp, phi_double_prime, "1", "phi'' of track irregularities (EN 1991-2 Eq. (C.4))"),
         "annex_c_dynamic_factor": Variable(tspp, 1.0 + phi_prime + r_factor * phi_double_prime, "1",
@@ -661,22 +682,38 @@ def envelope(r: Any, *, limit: float, track: str, governing: Mapping[str, Any], 
         "Phi_3": _scalar(en1991.phi_3(L_phi), "dynamic factor Phi_3 (EN 1991-2 Eq. (6.5))"),
         **mvars,
     }
+    code = {en1991.REQUIRED: 1, en1991.NOT_REQUIRED: 0}.get(dynamic_required, -1)
     attrs = {"method": "exact modal integration between axle events (bridgesim.models.beam_passage)",
              "output_time_step": dt, "determinant_length": L_phi, "n0": n0,
-             "dynamic_analysis_required": int(dynamic_required), "track": track,
+             "dynamic_analysis_required": code, "dynamic_analysis_verdict": str(dynamic_required),
+             "dynamic_analysis_reason": dynamic_reason, "track": track,
              "governing_train": str(governing["train"]), "governing_speed": float(governing["speed"]),
              "governing_point": float(governing["point"]), "governing_acceleration": float(governing["acceleration"]),
              "governing_margin": float(governing["margin"])}
+    if spans:
+        attrs["spans"] = np.asarray(spans, dtype=float)
+    if line_speed is not None:
+        attrs["line_speed"] = float(line_speed)
+        attrs["line_speed_source"] = "given" if line_speed_given else "top speed / 1.2"
     return _result(coords, variables, None, None, attrs, messages)
 
 
-def passage(r: Any, *, train: str, speed: float, dt: float, modes: Any, messages: Sequence[str] = ()) -> Result:
+def passage(r: Any, *, train: Any, speed: float, dt: float, modes: Any, messages: Sequence[str] = (),
+            limit: float | None = None, track: str = "", peak: tuple[float, float, float] | None = None) -> Result:
     """The ``passage`` layout: ``displacement`` [m] and ``acceleration`` [m s-2] over (``time``, ``point``).
+
+    With ``limit``, also the scalars ``acceleration_limit``, ``peak_acceleration`` (its time and point as
+    attributes) and ``acceleration_margin`` [m s-2]; with a :class:`~bridgesim.loads.train.Train` for
+    ``train``, the scalars ``train_length`` [m] and ``axle_count`` [1].
 
     Parameters
     ----------
     r : bridgesim.analyses.railway.passage.PassageResult
         The passage.
+    train : bridgesim.loads.train.Train or str
+        The train (or its name).
+    peak
+        (largest |acceleration| [m/s^2], its time [s], its point [m]).
     """
     mc, mvars = _mode_variables(modes)
     coords = {"time": coord("time", r.time, "s", "time from the first axle's arrival"),
@@ -686,8 +723,19 @@ def passage(r: Any, *, train: str, speed: float, dt: float, modes: Any, messages
         "acceleration": Variable(("time", "point"), r.acceleration, "m s-2", "deck acceleration"),
         **mvars,
     }
-    attrs = {"train": train, "speed": speed, "exit_time": r.exit_time, "output_time_step": dt,
+    name = train if isinstance(train, str) else train.name
+    if not isinstance(train, str):
+        variables.update(_train_variables([train], ()))
+    if limit is not None and peak is not None:
+        variables["acceleration_limit"] = _scalar(limit, f"peak deck acceleration limit, {track} (EN 1990 A2.4.4.2.1(4))",
+                                                  "m s-2")
+        variables["peak_acceleration"] = _scalar(peak[0], "largest |deck acceleration| of the passage", "m s-2",
+                                                 time=peak[1], point=peak[2])
+        variables["acceleration_margin"] = _scalar(limit - peak[0], "limit minus the largest deck acceleration", "m s-2")
+    attrs = {"train": name, "speed": speed, "exit_time": r.exit_time, "output_time_step": dt,
              "method": "exact modal integration between axle events (bridgesim.models.beam_passage)"}
+    if track:
+        attrs["track"] = track
     return _result(coords, variables, None, None, attrs, messages)
 
 

@@ -95,6 +95,11 @@ def check(exp: "Experiment") -> list[tuple[str, str]]:
         trains = _trains(exp)
     except ExperimentError as exc:
         return [(exc.key, str(exc).split(": ", 1)[1])]
+    f1 = float(b.frequencies[0])
+    if exp.model.max_frequency is not None and exp.model.max_frequency < f1:
+        problems.append(("model.max_frequency", f"{exp.model.max_frequency:g} Hz lies below the first natural frequency "
+                         f"f1 = {f1:.6g} Hz, so no mode would be kept: give at least f1, or leave it out for "
+                         "max(30 Hz, 1.5 f1, f3)"))
     if exp.analysis.points is not None:
         bad = [p for p in exp.analysis.points if not 0.0 <= p <= b.length]
         if bad:
@@ -108,6 +113,26 @@ def check(exp: "Experiment") -> list[tuple[str, str]]:
     return problems
 
 
+def _model_messages(exp: "Experiment", modes) -> list[str]:
+    """What the model section asked for and did not get (a silent no-op is a message)."""
+    from bridgesim.models.beam import vbi_additional_damping
+
+    m = exp.model
+    out = []
+    L = max(m.spans)
+    if m.vbi_damping and vbi_additional_damping(L) == 0.0:
+        out.append(f"model.vbi_damping adds nothing here: EN 1991-2 Eq. (6.13) gives the interaction damping "
+                   f"Delta zeta for spans below 30 m only, and the longest span is {L:g} m; the damping ratio stays "
+                   f"{modes.zeta[0]:.4g}")
+    return out
+
+
+def _acceleration_verdict(peak: float, limit: float, track: str) -> tuple[str, str]:
+    """``OK`` or ``EXCEEDED`` and the margin text of a peak deck acceleration against its limit [m/s^2]."""
+    ok = "OK" if peak <= limit else "EXCEEDED"
+    return ok, f"margin {limit - peak:+.3g} m/s^2 ({(limit - peak) / limit:+.0%})"
+
+
 def _sampling(exp: "Experiment", modes):
     from bridgesim.analyses.railway.passage import sampling
 
@@ -116,16 +141,39 @@ def _sampling(exp: "Experiment", modes):
 
 
 def train_passage(exp: "Experiment", progress: Progress) -> "Result":
-    """Deflection and acceleration histories of one train passage at load.speed (EN 1991-2 6.4.6)."""
+    """Deflection and acceleration histories of one train passage at load.speed (EN 1991-2 6.4.6), with a verdict."""
     from bridgesim.analyses import layouts
+    from bridgesim.analyses.railway import en1991
     from bridgesim.analyses.railway.passage import train_passage as run
 
     b = _modes(exp)
     (train,) = _trains(exp)
     s = _sampling(exp, b)
-    r = run(b, train, float(exp.load.speed), _points(exp, b), s)
+    v = float(exp.load.speed)
+    r = run(b, train, v, _points(exp, b), s)
     progress(1, 1, "passage")
-    return layouts.passage(r, train=train.name, speed=float(exp.load.speed), dt=s.dt, modes=b)
+    track = exp.analysis.track
+    limit = en1991.acceleration_limit(track)
+    a = np.abs(r.acceleration)
+    it, ip = np.unravel_index(int(np.argmax(a)), a.shape)
+    peak = float(a[it, ip])
+    ok, margin = _acceleration_verdict(peak, limit, track)
+    messages = [*_model_messages(exp, b),
+                f"{train.name} at {v * 3.6:.1f} km/h ({v:.2f} m/s): peak deck acceleration {peak:.3g} m/s^2 at "
+                f"x = {r.points[ip]:g} m (t = {r.time[it]:.3f} s), limit {limit:g} m/s^2 ({track}, EN 1990 A2.4.4.2.1(4)): "
+                f"{ok}, {margin}; one speed only: run speed_sweep for the EN 1991-2 6.4.6.2 range of speeds"]
+    return layouts.passage(r, train=train, speed=v, dt=s.dt, modes=b, limit=limit, track=track,
+                           peak=(peak, float(r.time[it]), float(r.points[ip])), messages=messages)
+
+
+def _line_speed(exp: "Experiment", speeds: np.ndarray) -> tuple[float, str]:
+    """The maximum line speed V [m/s] for the EN checks, and how it was obtained."""
+    a = exp.analysis
+    if a.line_speed is not None:
+        return float(a.line_speed), f"analysis.line_speed = {a.line_speed * 3.6:.1f} km/h"
+    V = float(np.max(speeds)) / 1.2
+    return V, (f"V = top speed / 1.2 = {V * 3.6:.1f} km/h, assumed because analysis.line_speed is not given "
+               "(give it for the EN 1991-2 checks of the line)")
 
 
 def speed_sweep(exp: "Experiment", progress: Progress) -> "Result":
@@ -151,16 +199,29 @@ def speed_sweep(exp: "Experiment", progress: Progress) -> "Result":
     L_phi = _l_phi(exp)
     n0 = float(b.frequencies[0])
     p1, p2 = annex_c_factors(r.speeds, L_phi, n0)
-    V = a.line_speed if a.line_speed is not None else float(np.max(r.speeds)) / 1.2
-    needed, why = en1991.dynamic_analysis_required(V, L_phi, n0)
-    messages = [*lines, f"dynamic analysis {'required' if needed else 'not required'} (EN 1991-2 6.4.4): {why}"]
-    edge = [n for n, v in zip(r.trains, r.speed_of_max("acceleration").max(axis=1)) if v >= r.speeds[-1]]
-    if edge:
+    V, v_source = _line_speed(exp, r.speeds)
+    spans = exp.model.spans
+    verdict, why = en1991.dynamic_analysis_required(V, max(spans), n0, continuous=len(spans) > 1)
+    messages = [*_model_messages(exp, b)]
+    if r.speeds.size == 1:
+        why_one = ("analysis.speeds has num: 1" if a.speeds is not None else
+                   f"1.2 x analysis.line_speed = {r.speeds[0]:.2f} m/s lies at or below the 40 m/s where "
+                   "EN 1991-2 6.4.6.2 starts the sweep")
+        messages.append(f"one speed only, {r.speeds[0] * 3.6:.1f} km/h ({r.speeds[0]:.2f} m/s): {why_one}; this is no "
+                        "sweep, a resonance at any other speed is not seen (give analysis.speeds for a range)")
+    messages += [*lines, f"dynamic analysis {verdict} (EN 1991-2 6.4.4): {why}; {v_source}"]
+    edge = r.peaks_at_top_speed()
+    if edge and r.speeds.size > 1:
         messages.append(f"the peak acceleration of {', '.join(edge)} lies at the top speed {r.speeds[-1] * 3.6:.1f} km/h: "
                         "a resonance may sit just above the swept range")
-    if np.any(r.static_displacement <= 0):
-        messages.append("phi'_dyn is undefined at points on a support (static deflection 0): "
-                        "move analysis.points off the supports")
+    phi = r.phi_dyn
+    if np.any(np.isnan(phi)):
+        where = sorted({float(x) for x in r.points[np.isnan(phi).any(axis=0)]})
+        messages.append(f"phi'_dyn is undefined and stored as NaN at x = {', '.join(f'{x:g}' for x in where)} m: the "
+                        "static deflection there is 0 (a support); move analysis.points off the supports"
+                        + ("; every output point is on a support, where the deck does not move, so the verdicts above "
+                           "say nothing about the spans" if np.all(np.isnan(phi)) else ""))
     return layouts.envelope(r, limit=limit, track=a.track, governing=gov, phi_prime=p1, phi_double_prime=p2,
-                            maintenance=a.track_maintenance, L_phi=L_phi, n0=n0, dynamic_required=needed,
-                            dt=s.dt, modes=b, messages=messages)
+                            maintenance=a.track_maintenance, L_phi=L_phi, n0=n0, dynamic_required=verdict,
+                            dt=s.dt, modes=b, messages=messages, trains=trains, spans=spans, line_speed=V,
+                            line_speed_given=a.line_speed is not None, dynamic_reason=why)

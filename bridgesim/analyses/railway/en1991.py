@@ -19,8 +19,9 @@ from typing import Literal
 from bridgesim.models.beam import en1991_damping, vbi_additional_damping
 
 __all__ = [
-    "acceleration_limit", "annex_c_phi_double_prime", "annex_c_phi_prime", "determinant_length", "dynamic_analysis_required",
-    "en1991_damping", "n0_lower_limit", "n0_upper_limit", "phi_2", "phi_3", "phi_dyn", "vbi_additional_damping",
+    "NOT_ASSESSED", "NOT_REQUIRED", "REQUIRED", "acceleration_limit", "annex_c_phi_double_prime", "annex_c_phi_prime",
+    "determinant_length", "dynamic_analysis_required", "en1991_damping", "n0_lower_limit", "n0_upper_limit", "phi_2",
+    "phi_3", "phi_dyn", "vbi_additional_damping",
 ]
 
 Track = Literal["ballasted", "direct_fastening"]
@@ -90,35 +91,55 @@ def n0_lower_limit(L: float) -> float:
     return 80.0 / L if L <= 20.0 else 23.58 * L**-0.592
 
 
-def dynamic_analysis_required(V: float, L: float, n0: float) -> tuple[bool, str]:
-    """Whether EN 1991-2 asks for a dynamic analysis (6.4.4, flow chart Figure 6.9, limits of Figure 6.10).
+#: the verdicts of :func:`dynamic_analysis_required`
+REQUIRED, NOT_ASSESSED, NOT_REQUIRED = "required", "not assessed", "not required"
+_UNASSESSED = "Figure 6.9 torsion check n_T > 1.2 n0 / Annex F (v/n0)_lim route not implemented"
 
-    Simplified: required when the line speed exceeds 200 km/h, when L lies outside 4..100 m, or when n0 lies
-    outside the limits of Figure 6.10.  (The chart's further escape routes for V <= 200 km/h through Annex F's
-    (v/n0)_lim tables are not applied, so the answer errs on the safe side.)
+
+def dynamic_analysis_required(V: float, L: float, n0: float, continuous: bool = False) -> tuple[str, str]:
+    """Whether EN 1991-2 asks for a dynamic analysis, as far as this code can tell (6.4.4, Figures 6.9 and 6.10).
+
+    Only the branches of the Figure 6.9 flow chart that the beam's data decide are followed:
+
+    * ``required`` when the maximum line speed exceeds 200 km/h, or when the first frequency of a simply
+      supported span lies outside the limits of Figure 6.10 (every route of the chart then asks for one);
+    * ``not assessed`` otherwise: within the limits the chart goes on to the torsion check (n_T > 1.2 n0) and
+      the Annex F (v/n0)_lim tables, which need data the beam model does not have; Figure 6.10 is drawn for
+      simply supported spans of 4 to 100 m, so a continuous beam or a span outside that range is not assessed
+      either.
+
+    ``not required`` is never returned: no branch that ends there is implemented, and a verdict that skipped a
+    clause would err on the unsafe side.
 
     Parameters
     ----------
     V
         Maximum line speed [m/s].
     L
-        Span (determinant length) [m].
+        Span length of the simply supported span [m] (Figure 6.10 is in the span, not in the determinant
+        length L_Phi of Table 6.2).
     n0
         First natural bending frequency [Hz].
+    continuous
+        Whether the beam is continuous over several spans.
 
     Returns
     -------
-    (bool, str)
-        The answer and its reason.
+    (str, str)
+        The verdict (:data:`REQUIRED` or :data:`NOT_ASSESSED`) and its reason.
     """
     if V > 200.0 / 3.6 + 1e-9:
-        return True, f"line speed {V * 3.6:.0f} km/h > 200 km/h"
+        return REQUIRED, f"line speed {V * 3.6:.0f} km/h > 200 km/h (Figure 6.9)"
+    if continuous:
+        return NOT_ASSESSED, (f"continuous beam: the limits of Figure 6.10 are for simply supported spans, and the "
+                              f"{_UNASSESSED}; V = {V * 3.6:.0f} km/h <= 200 km/h")
     if not 4.0 <= L <= 100.0:
-        return True, f"L = {L:.1f} m lies outside the 4..100 m of Figure 6.10"
+        return NOT_ASSESSED, f"L = {L:.1f} m lies outside the 4..100 m of Figure 6.10; V = {V * 3.6:.0f} km/h <= 200 km/h"
     lo, hi = n0_lower_limit(L), n0_upper_limit(L)
     if not lo <= n0 <= hi:
-        return True, f"n0 = {n0:.2f} Hz lies outside [{lo:.2f}, {hi:.2f}] Hz (Figure 6.10)"
-    return False, f"V <= 200 km/h and n0 = {n0:.2f} Hz within [{lo:.2f}, {hi:.2f}] Hz (Figure 6.10)"
+        return REQUIRED, f"n0 = {n0:.2f} Hz lies outside [{lo:.2f}, {hi:.2f}] Hz for L = {L:g} m (Figure 6.10)"
+    return NOT_ASSESSED, (f"{_UNASSESSED}; V = {V * 3.6:.0f} km/h <= 200 km/h and n0 = {n0:.2f} Hz within "
+                          f"[{lo:.2f}, {hi:.2f}] Hz for L = {L:g} m (Figure 6.10)")
 
 
 def phi_dyn(y_dyn: float, y_stat: float) -> float:

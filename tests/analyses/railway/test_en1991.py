@@ -45,10 +45,26 @@ def test_natural_frequency_limits_of_figure_6_10():
 
 
 def test_dynamic_analysis_required_by_speed_or_frequency():
-    assert en.dynamic_analysis_required(250 / 3.6, 20.0, 5.0)[0]
-    assert not en.dynamic_analysis_required(150 / 3.6, 20.0, 5.0)[0]  # 4 <= 5 <= 10.4 Hz
-    assert en.dynamic_analysis_required(150 / 3.6, 20.0, 3.0)[0]
-    assert en.dynamic_analysis_required(150 / 3.6, 2.0, 50.0)[0]
+    assert en.dynamic_analysis_required(250 / 3.6, 20.0, 5.0)[0] == "required"   # V > 200 km/h
+    assert en.dynamic_analysis_required(150 / 3.6, 20.0, 3.0)[0] == "required"   # below 80 / 20 = 4 Hz
+    assert en.dynamic_analysis_required(150 / 3.6, 20.0, 12.0)[0] == "required"  # above 94.76 x 20^-0.748 = 10.08 Hz
+
+
+def test_dynamic_analysis_within_figure_6_10_is_not_assessed_never_not_required():
+    """Within the limits Figure 6.9 goes on to the torsion check and Annex F, which are not implemented."""
+    verdict, why = en.dynamic_analysis_required(150 / 3.6, 20.0, 5.0)  # 4 <= 5 <= 10.08 Hz
+    assert verdict == "not assessed" and "torsion" in why and "Annex F" in why
+    assert "[4.00, 10.08] Hz" in why
+    assert en.dynamic_analysis_required(150 / 3.6, 2.0, 50.0)[0] == "not assessed"   # Figure 6.10 starts at 4 m
+    assert en.dynamic_analysis_required(150 / 3.6, 120.0, 1.0)[0] == "not assessed"  # and ends at 100 m
+    # a continuous beam: Figure 6.10 is for simply supported spans
+    verdict, why = en.dynamic_analysis_required(150 / 3.6, 20.0, 5.0, continuous=True)
+    assert verdict == "not assessed" and "simply supported" in why
+    assert en.dynamic_analysis_required(250 / 3.6, 20.0, 5.0, continuous=True)[0] == "required"
+    for V in (10.0, 40.0, 55.0):
+        for L in (2.0, 5.0, 20.0, 60.0, 150.0):
+            for n0 in (0.5, 3.0, 8.0, 30.0):
+                assert en.dynamic_analysis_required(V, L, n0)[0] != "not required"
 
 
 def test_phi_dyn_eq_6_14():
