@@ -1,4 +1,8 @@
-"""Railway train passage (layout ``passage``): deflection and acceleration histories at the output points."""
+"""Railway train passage (layout ``passage``): deflection and acceleration histories at the output points.
+
+The EN 1990 A2.4.4.2.1(4) deck acceleration limit is drawn at +-limit when the run stores it, and the title
+gives the peak against it.
+"""
 
 from __future__ import annotations
 
@@ -7,9 +11,14 @@ import numpy as np
 from bridgesim.plot import label, legend, run_label
 
 
+def _units(v) -> str:
+    return "-" if v.units in ("1", "") else v.units
+
+
 def draw(plt, runs):
     """Two panels over time, one line per output point (and run)."""
-    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(10, 6.4), sharex=True)
+    titles = []
     for r in runs:
         t = r.coords["time"]
         pts = np.asarray(r.coords["point"].data)
@@ -21,11 +30,20 @@ def draw(plt, runs):
         if "exit_time" in r.attrs:
             for ax in (ax1, ax2):
                 ax.axvline(float(r.attrs["exit_time"]), color="grey", ls=":", lw=1)
-        ax1.set_title(f"{r.attrs.get('train', '')} at {float(r.attrs.get('speed', np.nan)) * 3.6:.0f} km/h "
-                      "(dotted: last axle leaves)")
+        title = f"{pre}{r.attrs.get('train', '')} at {float(r.attrs.get('speed', np.nan)) * 3.6:.0f} km/h"
+        if "acceleration_limit" in r.variables:
+            lv = r.variables["acceleration_limit"]
+            lim = float(np.asarray(lv.data))
+            track = r.attrs.get("track", "")
+            ax2.axhline(lim, color="k", ls="--", lw=1.2, label=f"{pre}EN limit ±{lim:g} {_units(lv)} ({track})")
+            ax2.axhline(-lim, color="k", ls="--", lw=1.2)
+            peak = float(np.abs(np.asarray(a.data)).max())
+            title += f": peak {peak:.3g} {_units(a)} against ±{lim:g}, {'OK' if peak <= lim else 'EXCEEDED'}"
+        titles.append(title)
         ax1.set_ylabel(f"{w.long_name} [mm]")
         ax2.set_ylabel(label(a))
         ax2.set_xlabel(label(t))
+    ax1.set_title("\n".join(titles) + "\n(dotted: last axle leaves)", fontsize=10)
     for ax in (ax1, ax2):
         ax.grid(alpha=0.3)
         legend(ax, fontsize=8)
