@@ -129,7 +129,7 @@ def dynamic_analysis_required(V: float, L: float, n0: float, continuous: bool = 
         The verdict (:data:`REQUIRED` or :data:`NOT_ASSESSED`) and its reason.
     """
     if V > 200.0 / 3.6 + 1e-9:
-        return REQUIRED, f"line speed {V * 3.6:.0f} km/h > 200 km/h (Figure 6.9)"
+        return REQUIRED, f"V = {V * 3.6:.0f} km/h > 200 km/h (Figure 6.9)"
     if continuous:
         return NOT_ASSESSED, (f"continuous beam: the limits of Figure 6.10 are for simply supported spans, and the "
                               f"{_UNASSESSED}; V = {V * 3.6:.0f} km/h <= 200 km/h")
