@@ -280,3 +280,17 @@ def test_cli_refuses_a_bad_key_in_one_line_and_leaves_no_run_folder(tmp_path):
         lines = r.stderr.strip().splitlines()
         assert len(lines) == 1 and key in lines[0] and "Traceback" not in r.stderr, r.stderr
         assert not (tmp_path / "runs").exists() or not any((tmp_path / "runs").rglob("*"))
+
+
+def test_modes_that_cannot_be_found_name_model_spans_in_one_line_without_numpy_warnings(monkeypatch, recwarn):
+    import bridgesim.models.beam as beam
+
+    def fails(params):
+        np.array([1.0]) / np.array([0.0])  # what the determinant of a degenerate layout does on the way
+        raise RuntimeError("continuous beam: mode 1 could not be bracketed near beta = 0 1/m")
+
+    monkeypatch.setattr(beam, "beam_modes", fails)
+    exp = _exp({"kind": "speed_sweep", "line_speed": 80.0}, model={**MODEL, "spans": [0.01, 100.0], "modes": 7})
+    (problem,) = check(exp)
+    assert problem[0] == "model.spans" and "could not be bracketed" in problem[1]
+    assert not [w for w in recwarn if issubclass(w.category, RuntimeWarning)]
