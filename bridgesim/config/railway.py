@@ -78,6 +78,8 @@ class BeamModel(Section):
                 if isinstance(x, bool):
                     raise TypeError
                 f = float(x)
+            except OverflowError:
+                raise ValueError(f"{where}too large for a float: give {key} in {unit}") from None
             except (TypeError, ValueError):
                 raise ValueError(f"{where}not a number: give {key} in {unit}, one value or one per span") from None
             if not math.isfinite(f) or f <= 0:

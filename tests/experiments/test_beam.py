@@ -106,6 +106,7 @@ def _shipped(**analysis):
     ("model.bending_stiffness=-1", "model.bending_stiffness"),
     ("model.bending_stiffness=.nan", "model.bending_stiffness"),  # was two lines (float and list branches)
     ("model.bending_stiffness=[4.0e10, -1.0]", "model.bending_stiffness"),
+    ("model.bending_stiffness=1" + "0" * 400, "model.bending_stiffness"),  # an int beyond any float
     ("model.mass_per_length=-25000.0", "model.mass_per_length"),
     ("model.mass_per_length=[25000.0, 25000.0]", "model.mass_per_length"),  # two values for one span
     ("model.spans=[20.0, -1.0]", "model.spans"),
