@@ -41,8 +41,8 @@ def _modes(exp: "Experiment"):
     except RuntimeError as exc:  # the modes of this span layout could not be found
         raise ExperimentError("model.spans", f"{exc}: the modes of spans {m.spans} m could not be computed; "
                               "change model.spans (or model.modes)") from None
-    except ValueError as exc:
-        raise ExperimentError("model", str(exc)) from None
+    except ValueError as exc:  # BeamModesError names its key (model.spans for a layout too disparate to solve)
+        raise ExperimentError(getattr(exc, "key", "model"), str(exc)) from None
 
 
 def _trains(exp: "Experiment"):

@@ -295,3 +295,15 @@ def test_modes_that_cannot_be_found_name_model_spans_in_one_line_without_numpy_w
     (problem,) = check(exp)
     assert problem[0] == "model.spans" and "could not be bracketed" in problem[1]
     assert not [w for w in recwarn if issubclass(w.category, RuntimeWarning)]
+
+
+def test_spans_too_disparate_for_the_modal_solution_are_refused_naming_model_spans():
+    exp = _exp({"kind": "speed_sweep", "line_speed": 80.0}, model={**MODEL, "spans": [0.01, 100.0], "modes": 4})
+    (problem,) = check(exp)
+    assert problem[0] == "model.spans" and "too disparate" in problem[1]
+
+
+def test_two_equal_spans_with_twelve_modes_validate():
+    """The failing config of issue 26 (the antisymmetric mode j pi of equal spans was missed on AVX2)."""
+    exp = _exp({"kind": "speed_sweep", "line_speed": 80.0}, model={**MODEL, "spans": [20.0, 20.0], "modes": 12})
+    assert check(exp) == []
