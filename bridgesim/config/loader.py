@@ -15,6 +15,7 @@ and ``--grid`` values go through the same reader.
 from __future__ import annotations
 
 import copy
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -269,11 +270,39 @@ def read_yaml(path: str | Path) -> tuple[dict[str, Any], dict[str, int]]:
         line = raw.count(b"\n", 0, exc.start) + 1
         raise fail(f"not UTF-8: byte 0x{raw[exc.start]:02x} at byte offset {exc.start} ({exc.reason}); "
                    "save the file as UTF-8", line) from None
-    data, lines = safe_load(text.removeprefix("\ufeff"), source=src)
+    return read_yaml_text(text, source=src)
+
+
+def read_yaml_text(text: str, *, source: str) -> tuple[dict[str, Any], dict[str, int]]:
+    """Read a config given as YAML text, under the same limits as a config file (:func:`read_yaml`).
+
+    Parameters
+    ----------
+    text : str
+        The YAML document (a leading byte-order mark is ignored).
+    source : str
+        Where it comes from (a file name, ``<string>``), for the messages.
+
+    Returns
+    -------
+    data, lines
+        The mapping and the dotted-key -> line map.
+
+    Raises
+    ------
+    ConfigError
+        Text over :data:`MAX_CONFIG_BYTES` bytes, malformed or refused YAML (see
+        :func:`safe_load`), or a top level that is not a mapping.
+    """
+    if len(text) > MAX_CONFIG_BYTES or len(text.encode("utf-8", "surrogatepass")) > MAX_CONFIG_BYTES:
+        raise ConfigError([ConfigProblem("", f"config larger than {MAX_CONFIG_BYTES} bytes; a config is a few kB, "
+                                             "put bulk data in separate files", source=source)])
+    data, lines = safe_load(text.removeprefix("\ufeff"), source=source)
     if data is None:
         data = {}
     if not isinstance(data, dict):
-        raise fail("the top level must be a mapping of sections (model, load, ...)")
+        raise ConfigError([ConfigProblem("", "the top level must be a mapping of sections (model, load, ...)",
+                                         source=source)])
     return data, lines
 
 
@@ -340,15 +369,42 @@ def set_dotted(data: dict[str, Any], key: str, value: Any) -> None:
         node = nxt
 
 
-def apply_overrides(data: dict[str, Any], overrides: list[str] | None) -> tuple[dict[str, Any], set[str]]:
-    """Return a copy of ``data`` with the ``--set`` overrides applied, and the keys they set."""
+def apply_overrides(data: dict[str, Any], overrides: list[str] | Mapping[str, Any] | None
+                    ) -> tuple[dict[str, Any], set[str]]:
+    """Return a copy of ``data`` with the ``--set`` overrides applied, and the keys they set.
+
+    Parameters
+    ----------
+    data : dict
+        The config mapping (not modified).
+    overrides : list of str, or mapping of dotted key to value, or None
+        ``key.path=value`` items as given to ``--set``, or a mapping of the same dotted keys (the Python
+        API's form): a ``str`` value is parsed as YAML exactly as on the command line, any other value is
+        set as it is.
+
+    Raises
+    ------
+    ConfigError
+        A malformed item, an empty key part, a list index out of range or a key inside a scalar.
+    """
     out = copy.deepcopy(data)
     keys: set[str] = set()
-    for item in overrides or []:
-        key, value = parse_override(item)
+    if isinstance(overrides, Mapping):
+        pairs = [_override_pair(str(k), v) for k, v in overrides.items()]
+    else:
+        pairs = [parse_override(item) for item in overrides or []]
+    for key, value in pairs:
         set_dotted(out, key, value)
         keys.add(key)
     return out, keys
+
+
+def _override_pair(key: str, value: Any) -> tuple[str, Any]:
+    """One entry of a mapping of overrides, checked and parsed as :func:`parse_override` does for ``key=value``."""
+    key = key.strip()
+    if not key or any(not part for part in key.split(".")):
+        raise ConfigError([ConfigProblem(key, "empty key in --set; use dotted keys such as load.speed=0.3", source="--set")])
+    return key, parse_value(value, key=key, source="--set") if isinstance(value, str) else copy.deepcopy(value)
 
 
 _TAG_SEGMENTS = KIND_TAGS
