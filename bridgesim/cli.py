@@ -54,39 +54,6 @@ def _bad_input(problems: list[str]) -> NoReturn:
     raise typer.Exit(2)
 
 
-def physics_problems(exp) -> list[tuple[str, str]]:
-    """The experiments' ``check`` plus what any model needs: derived parameters that compute and are not NaN.
-
-    Returns
-    -------
-    list of (dotted key, message)
-        Empty when the experiment can run.
-    """
-    import math
-
-    from bridgesim.experiments import check, derived_parameters
-
-    try:
-        problems = list(check(exp))
-        if problems:
-            return problems
-        params = derived_parameters(exp)
-    except (ArithmeticError, ValueError, TypeError, IndexError) as exc:  # e.g. 1/0 from an extreme length
-        return [("model", f"the derived parameters cannot be computed from these values "
-                          f"({type(exc).__name__}: {' '.join(str(exc).split())[:120]}); check the magnitudes of "
-                          "the model and load inputs")]
-    bad = []
-    for k, p in params.items():  # +-inf can be meant (no saddle when beta >= 0); NaN never is
-        try:
-            nan = math.isnan(float(p.value))
-        except (TypeError, ValueError, OverflowError):
-            nan = True
-        if nan:
-            bad.append(("model", f"derived parameter {k} ({p.long_name}) is {p.value}; the inputs are out of range "
-                                 "(too large, too small or zero where a ratio needs them)"))
-    return bad
-
-
 def _load(config: Path, overrides: list[str] | None, *, physics: bool = True):
     """The validated experiment; ``physics=False`` leaves out the physics check (which imports the models)."""
     from bridgesim.config import ConfigError, load
@@ -101,6 +68,8 @@ def _load(config: Path, overrides: list[str] | None, *, physics: bool = True):
 
 
 def _check_physics(config: Path, exp) -> None:
+    from bridgesim.runner import physics_problems
+
     problems = physics_problems(exp)
     if problems:
         _bad_input([f"{config}: {k}: {m}" for k, m in problems])
@@ -112,25 +81,9 @@ def _on_sigterm(signum: int, frame: object) -> None:
 
 def _progress():
     """A rich progress bar on a terminal, nothing otherwise (CI logs stay clean)."""
-    import contextlib
+    from bridgesim.progress import terminal
 
-    if not sys.stderr.isatty():
-        return contextlib.nullcontext(lambda done, total, what: None)
-
-    @contextlib.contextmanager
-    def bar():
-        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
-
-        with Progress(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
-                      TimeElapsedColumn(), TimeRemainingColumn(), transient=True) as prog:
-            task = prog.add_task("running", total=None)
-
-            def update(done: int, total: int, what: str) -> None:
-                prog.update(task, completed=done, total=total, description=what)
-
-            yield update
-
-    return bar()
+    return terminal()
 
 
 @app.command()
@@ -190,7 +143,7 @@ def sweep(
     """Run the cartesian product of --grid axes; prints the sweep directory as the last line."""
     from bridgesim.config import ConfigError
     from bridgesim.config.loader import apply_overrides, read_yaml
-    from bridgesim.sweep import SweepLocked, expand, parse_grid, parse_values, run_sweep, sweep_directory
+    from bridgesim.sweep import SweepLocked, plan, run_sweep
 
     if executor not in ("local", "dask"):
         _bad_input([f"--executor: unknown executor {executor!r}; use local or dask"])
@@ -203,28 +156,10 @@ def sweep(
     try:
         data, lines = read_yaml(config)
         data, _ = apply_overrides(data, set_)
-        block = data.get("sweep") or {}
-        block_grid = block.get("grid") if isinstance(block, dict) else None
-        if block_grid is not None and not isinstance(block_grid, dict):
-            _bad_input([f"{config}: sweep.grid: must be a mapping of dotted keys to values"])
-        axes = {str(k): parse_values(str(k), v) for k, v in (block_grid or {}).items()}
-        axes.update(parse_grid(grid or []))
-        if not axes:
-            _bad_input([f"{config}: sweep.grid: no axes; give --grid key=values or a sweep.grid block"])
-        points = expand(data, axes, out=str(out) if out else None, lines=lines, source=str(config))
+        swept = plan(data, grid or [], lines=lines, source=str(config), out=out)  # every point validated and checked
     except ConfigError as exc:
         _bad_input([str(p) for p in exc.problems])
-    from bridgesim.config import Experiment
-
-    problems = []
-    for p in points:  # every point must be runnable before anything runs
-        where = ", ".join(f"{k}={v}" for k, v in p.values.items())
-        problems += [f"{config}: {k}: {m} (sweep point {where})"
-                     for k, m in physics_problems(Experiment.model_validate(p.config))]
-    if problems:
-        _bad_input(problems)
-    root = out or Path(points[0].config["output"]["dir"])
-    directory = sweep_directory(root, points[0].config["name"], points, axes)
+    points, axes, directory = swept.points, swept.axes, swept.directory
 
     def report(p, rec) -> None:
         vals = ", ".join(f"{k}={v}" for k, v in p.values.items())
@@ -263,10 +198,10 @@ def validate(
 
     typer.echo(to_yaml(exp).rstrip())
     from bridgesim.config.loader import apply_overrides, read_yaml
+    from bridgesim.runner import ignored_solver_note
 
-    if exp.solver is None and "solver" in apply_overrides(read_yaml(config)[0], set_)[0]:
-        typer.echo(f"# solver: ignored and left out of the run hash (analysis.kind '{exp.analysis.kind}' "
-                   "integrates nothing with these options)")
+    if note := ignored_solver_note(exp, apply_overrides(read_yaml(config)[0], set_)[0]):
+        typer.echo(f"# {note}")
     typer.echo("# derived parameters")
     for k, p in derived_parameters(exp).items():
         typer.echo(f"#   {k:22s} = {p.value:<14.6g} [{p.units}]  {p.long_name}")

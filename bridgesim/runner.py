@@ -13,7 +13,7 @@ import yaml
 
 from bridgesim import registry
 from bridgesim.config import Experiment, to_yaml
-from bridgesim.experiments import Progress, derived_parameters, run_analysis
+from bridgesim.experiments import Progress, check, derived_parameters, run_analysis
 from bridgesim.io import runs
 
 
@@ -45,6 +45,61 @@ def resolved_config(exp: Experiment) -> dict:
 def run_directory(exp: Experiment, out: str | Path | None = None) -> Path:
     """``<out or output.dir>/<name>/<hash8>``."""
     return runs.run_directory(out or exp.output.dir, exp.name, runs.config_hash(resolved_config(exp)))
+
+
+def physics_problems(exp: Experiment) -> list[tuple[str, str]]:
+    """The experiments' ``check`` plus what any model needs: derived parameters that compute and are not NaN.
+
+    Shared by the command line (``run``, ``sweep``, ``validate``) and the Python API, which
+    report the same problems.
+
+    Parameters
+    ----------
+    exp : Experiment
+        A validated experiment.
+
+    Returns
+    -------
+    list of (dotted key, message)
+        Empty when the experiment can run.
+    """
+    import math
+
+    try:
+        problems = list(check(exp))
+        if problems:
+            return problems
+        params = derived_parameters(exp)
+    except (ArithmeticError, ValueError, TypeError, IndexError) as exc:  # e.g. 1/0 from an extreme length
+        return [("model", f"the derived parameters cannot be computed from these values "
+                          f"({type(exc).__name__}: {' '.join(str(exc).split())[:120]}); check the magnitudes of "
+                          "the model and load inputs")]
+    bad = []
+    for k, p in params.items():  # +-inf can be meant (no saddle when beta >= 0); NaN never is
+        try:
+            nan = math.isnan(float(p.value))
+        except (TypeError, ValueError, OverflowError):
+            nan = True
+        if nan:
+            bad.append(("model", f"derived parameter {k} ({p.long_name}) is {p.value}; the inputs are out of range "
+                                 "(too large, too small or zero where a ratio needs them)"))
+    return bad
+
+
+def ignored_solver_note(exp: Experiment, data: dict) -> str | None:
+    """The note ``validate`` prints when the config's ``solver:`` section is ignored, else None.
+
+    Parameters
+    ----------
+    exp : Experiment
+        The validated experiment.
+    data : dict
+        The config mapping it was validated from (overrides applied).
+    """
+    if exp.solver is None and "solver" in data:
+        return (f"solver: ignored and left out of the run hash (analysis.kind '{exp.analysis.kind}' "
+                "integrates nothing with these options)")
+    return None
 
 
 class _QuietFileHandler(logging.FileHandler):

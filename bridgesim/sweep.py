@@ -15,7 +15,7 @@ import json
 import os
 import sys
 import time
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -153,6 +153,81 @@ def expand(base: dict[str, Any], grid: dict[str, list[Any]], *, out: str | None 
         d = runs.run_directory(root, exp.name, runs.config_hash(cfg))
         points.append(Point(index, dict(zip(keys, combo)), cfg, str(d)))
     return points
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A sweep ready to run: its frozen points, its axes and its folder."""
+
+    points: list[Point]
+    axes: dict[str, list[Any]]
+    directory: Path
+
+
+def _axes(grid: Mapping[str, Any] | Iterable[str] | None) -> dict[str, list[Any]]:
+    """Axes from ``--grid key=spec`` items or from a mapping of key -> values or spec (the Python API's form)."""
+    if grid is None:
+        return {}
+    if isinstance(grid, Mapping):
+        out = {}
+        for k, v in grid.items():
+            if isinstance(v, (tuple, range, np.ndarray)):
+                v = np.asarray(v).tolist() if isinstance(v, np.ndarray) else list(v)
+            out[str(k)] = parse_values(str(k), v)
+        return out
+    if isinstance(grid, str):
+        return parse_grid([grid])
+    return parse_grid(grid)
+
+
+def plan(data: dict[str, Any], grid: Mapping[str, Any] | Iterable[str] | None = None, *, lines: dict[str, int] | None = None,
+         source: str | None = None, out: str | Path | None = None, physics: bool = True) -> Plan:
+    """Freeze a sweep: the axes of ``data``'s ``sweep.grid`` block and of ``grid``, every point validated and checked.
+
+    Shared by ``bridgesim sweep`` and :func:`bridgesim.sweep`, which report the same problems.
+
+    Parameters
+    ----------
+    data : dict
+        The config mapping, overrides applied.
+    grid : mapping or iterable of str, optional
+        ``--grid key=spec`` items, or a mapping of dotted key -> list of values or spec
+        (``start:stop:num``, ``v1,v2``); it adds to (and replaces axes of) ``sweep.grid``.
+    lines, source : optional
+        The config's dotted-key -> line map and its name, for the messages.
+    out : str or Path, optional
+        Root of the run folders (``--out``); default each point's ``output.dir``.
+    physics : bool
+        Run the physics check (:func:`bridgesim.runner.physics_problems`) on every point.
+
+    Raises
+    ------
+    ConfigError
+        A malformed ``sweep.grid`` block or grid item, no axes, a point that does not validate,
+        or the physics problems of every point (each naming the point's values).
+    """
+    block = data.get("sweep") or {}
+    block_grid = block.get("grid") if isinstance(block, dict) else None
+    if block_grid is not None and not isinstance(block_grid, dict):
+        raise ConfigError([ConfigProblem("sweep.grid", "must be a mapping of dotted keys to values", source=source)])
+    axes = {str(k): parse_values(str(k), v) for k, v in (block_grid or {}).items()}
+    axes.update(_axes(grid))
+    if not axes:
+        raise ConfigError([ConfigProblem("sweep.grid", "no axes; give --grid key=values or a sweep.grid block",
+                                         source=source)])
+    points = expand(data, axes, out=str(out) if out else None, lines=lines, source=source)
+    if physics:
+        from bridgesim.runner import physics_problems
+
+        problems = []
+        for p in points:  # every point must be runnable before anything runs
+            where = ", ".join(f"{k}={v}" for k, v in p.values.items())
+            problems += [ConfigProblem(k, f"{m} (sweep point {where})", source=source)
+                         for k, m in physics_problems(Experiment.model_validate(p.config))]
+        if problems:
+            raise ConfigError(problems)
+    root = out or Path(points[0].config["output"]["dir"])
+    return Plan(points, axes, sweep_directory(root, points[0].config["name"], points, axes))
 
 
 def run_point(config: dict[str, Any], out: str, force: bool, argv: list[str]) -> dict[str, Any]:
@@ -568,3 +643,4 @@ def combine(points: list[Point], grid: dict[str, list[Any]], records: dict[int, 
     attrs.update({"sweep_keys": ", ".join(keys), "points": len(points), "kind": "sweep"})
     with runs.partial_file(directory, "sweep.h5") as tmp:
         runs.write_built(tmp, lambda buf: write_result(buf, Result(coords, variables), attrs))
+
