@@ -180,3 +180,31 @@ def read_result(path: str | Path, *, foreign_ok: bool = True) -> StoredRun:
         raise StoredRunError(p, f"dimension(s) {', '.join(missing)} have no coordinate variable; the file is "
                                 "incomplete or was not written by bridgesim")
     return StoredRun(p, attrs, coords, variables)
+
+
+def from_dataset(ds: Any, path: str | Path | None = None) -> StoredRun:
+    """A :class:`StoredRun` of an ``xarray.Dataset`` holding a run (as :func:`bridgesim.open_run` gives it).
+
+    Variables whose only dimension is their own name are coordinates, as in :func:`read_result`;
+    ``units`` and ``long_name`` come from each variable's attributes.  Values are loaded.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The run (xarray is not imported here: any object with ``attrs`` and ``variables`` works).
+    path : str or Path, optional
+        The file it stands for (labels use its folder name); default ``<attrs["run_dir"]>/run.h5``
+        (``sweep.h5`` for a sweep), else ``dataset/run.h5``.
+    """
+    attrs = {k: _py(v) for k, v in ds.attrs.items()}
+    if path is None:
+        name = "sweep.h5" if attrs.get("kind") == "sweep" else "run.h5"
+        path = Path(str(attrs.get("run_dir") or "dataset")) / name
+    coords: dict[str, Variable] = {}
+    variables: dict[str, Variable] = {}
+    for name, var in ds.variables.items():
+        vattrs = {k: _py(a) for k, a in var.attrs.items() if k not in ("units", "long_name")}
+        v = Variable(tuple(str(d) for d in var.dims), np.asarray(var.values), str(_py(var.attrs.get("units", "1"))),
+                     str(_py(var.attrs.get("long_name", name))), vattrs)
+        (coords if v.dims == (str(name),) else variables)[str(name)] = v
+    return StoredRun(Path(path), attrs, coords, variables)

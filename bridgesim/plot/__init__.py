@@ -18,6 +18,10 @@ if TYPE_CHECKING:
     from bridgesim.io.hdf5 import StoredRun
 
 
+#: ``savefig`` options of the figure files ``bridgesim plot`` writes
+SAVE_OPTIONS = {"dpi": 150, "bbox_inches": "tight"}
+
+
 class PlotError(ValueError):
     """The runs cannot be drawn together; the message says what to pass instead."""
 
@@ -230,10 +234,114 @@ def check_output(output: str | Path) -> None:
         raise PlotError(f"{out}: {parent} is not a directory")
 
 
+class _IntoAxes:
+    """A stand-in for ``matplotlib.pyplot`` that makes a plotter draw into one existing Axes.
+
+    A one-panel layout draws into ``ax``; a layout of several panels fills the area of
+    ``ax`` (its subplot spec) with them.  Everything but ``subplots`` and ``figure`` is
+    pyplot's own.
+    """
+
+    def __init__(self, plt, ax):
+        self._plt, self._ax = plt, ax
+
+    def __getattr__(self, name: str):
+        return getattr(self._plt, name)
+
+    def subplots(self, nrows: int = 1, ncols: int = 1, *, sharex=False, sharey=False, squeeze: bool = True,
+                 subplot_kw: dict | None = None, gridspec_kw: dict | None = None, **fig_kw):
+        """``pyplot.subplots`` inside the target Axes (``figsize`` and other figure options are ignored).
+
+        Returns
+        -------
+        (Figure, Axes or ndarray of Axes)
+            The target's figure and the panels, squeezed as pyplot does.
+        """
+        import numpy as np
+
+        fig = self._ax.figure
+        axes = np.empty((nrows, ncols), dtype=object)
+        if nrows == ncols == 1:
+            axes[0, 0] = self._ax
+        else:
+            spec = self._ax.get_subplotspec()
+            if spec is None:
+                raise PlotError("this layout draws several panels: give an ax made by subplots or add_subplot, "
+                                "or call without ax")
+            grid = spec.subgridspec(nrows, ncols, **(gridspec_kw or {}))
+            self._ax.remove()
+            for i in range(nrows):
+                for j in range(ncols):
+                    kw = dict(subplot_kw or {})
+                    for name, share in (("sharex", sharex), ("sharey", sharey)):
+                        first = {True: (0, 0), "all": (0, 0), "col": (0, j), "row": (i, 0)}.get(share)
+                        if first is not None and first != (i, j):
+                            kw[name] = axes[first]
+                    axes[i, j] = fig.add_subplot(grid[i, j], **kw)
+        if squeeze:
+            return fig, axes[0, 0] if axes.size == 1 else axes.squeeze()
+        return fig, axes
+
+    def figure(self, *args, **kwargs):
+        """Refused: a layout that builds its own figure (the 3-D joint PDF) cannot draw into one Axes.
+
+        Raises
+        ------
+        PlotError
+            Always.
+        """
+        raise PlotError("this layout builds its own figure (it has a 3-D panel); call without ax")
+
+
+def figure(runs: Sequence["StoredRun"], *, title: str | None = None, ax=None):
+    """The figure of ``runs`` drawn by their layout's plotter, not written anywhere.
+
+    Shared by :func:`render` (``bridgesim plot``) and :func:`bridgesim.plot` (the Python API):
+    the same plotter draws the same figure.  Pyplot makes the figure, in the current backend.
+
+    Parameters
+    ----------
+    runs : sequence of StoredRun
+        Runs of one layout, overlaid.
+    title : str, optional
+        Figure title.
+    ax : matplotlib.axes.Axes, optional
+        Draw into this Axes (a layout of several panels fills its area) instead of a new figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    PlotError
+        If the runs are of different layouts (they cannot share axes), or lack a variable their plot needs.
+    """
+    import matplotlib.pyplot as plt
+
+    # runs of one layout share axes (e.g. mean_square with monte_carlo, moments with traffic_monte_carlo)
+    layouts = {layout_of(r) for r in runs}
+    if len(layouts) != 1:
+        raise PlotError(f"cannot overlay runs of different result layouts {sorted(layouts)}; plot them separately")
+    layout = layouts.pop()
+    before = set(plt.get_fignums())
+    try:
+        fig = plotter(layout)(plt if ax is None else _IntoAxes(plt, ax), list(runs))
+    except KeyError as exc:  # a run written without a variable its plot reads
+        for num in set(plt.get_fignums()) - before:
+            plt.close(num)
+        paths = ", ".join(str(r.path) for r in runs)
+        raise PlotError(f"{paths}: the stored run has no variable {exc.args[0]!r}, which the {layout} plot needs; "
+                        "recompute it with this version of bridgesim (run --force)") from None
+    if title:
+        fig.suptitle(title)
+    return fig
+
+
 def render(runs: Sequence["StoredRun"], output: str | Path, *, title: str | None = None) -> Path:
     """Draw ``runs`` into ``output`` and return its path.
 
-    The figure is drawn in memory and written through a temporary file renamed into
+    The figure is drawn in memory (:func:`figure`) and written through a temporary file renamed into
     place; an existing non-regular ``output`` (a device such as ``/dev/null``) is
     written directly and never replaced.
 
@@ -253,24 +361,11 @@ def render(runs: Sequence["StoredRun"], output: str | Path, *, title: str | None
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    # runs of one layout share axes (e.g. mean_square with monte_carlo, moments with traffic_monte_carlo)
-    layouts = {layout_of(r) for r in runs}
-    if len(layouts) != 1:
-        raise PlotError(f"cannot overlay runs of different result layouts {sorted(layouts)}; plot them separately")
-    layout = layouts.pop()
-    try:
-        fig = plotter(layout)(plt, list(runs))
-    except KeyError as exc:  # a run written without a variable its plot reads
-        plt.close("all")
-        paths = ", ".join(str(r.path) for r in runs)
-        raise PlotError(f"{paths}: the stored run has no variable {exc.args[0]!r}, which the {layout} plot needs; "
-                        "recompute it with this version of bridgesim (run --force)") from None
-    if title:
-        fig.suptitle(title)
+    fig = figure(runs, title=title)
     out = Path(output)
     buf = io.BytesIO()
     try:
-        fig.savefig(buf, dpi=150, bbox_inches="tight", format=out.suffix.lower().lstrip(".") or "png")
+        fig.savefig(buf, **SAVE_OPTIONS, format=out.suffix.lower().lstrip(".") or "png")
     finally:
         plt.close(fig)
     try:
@@ -289,3 +384,4 @@ def render(runs: Sequence["StoredRun"], output: str | Path, *, title: str | None
     except OSError as exc:
         raise PlotError(f"{out}: cannot write the figure: {exc.strerror or exc}") from None
     return out
+
