@@ -15,6 +15,7 @@ import json
 import os
 import sys
 import time
+import types
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -644,3 +645,20 @@ def combine(points: list[Point], grid: dict[str, list[Any]], records: dict[int, 
     with runs.partial_file(directory, "sweep.h5") as tmp:
         runs.write_built(tmp, lambda buf: write_result(buf, Result(coords, variables), attrs))
 
+
+class _CallableModule(types.ModuleType):
+    """The module ``bridgesim.sweep``, callable as ``bridgesim.sweep(config, grid, ...)`` (:func:`bridgesim.api.sweep`).
+
+    ``bridgesim.sweep`` is both this module (imported by the command line and the workers) and the
+    API's function: importing the module makes it an attribute of ``bridgesim``, so the module
+    itself answers the call.
+    """
+
+    def __call__(self, config, grid=None, *, workers: int = 1, executor: str = "local", **kwargs):
+        """Run a sweep and return its combined dataset: see :func:`bridgesim.api.sweep`."""
+        from bridgesim.api import sweep
+
+        return sweep(config, grid, workers=workers, executor=executor, **kwargs)
+
+
+sys.modules[__name__].__class__ = _CallableModule

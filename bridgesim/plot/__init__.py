@@ -10,6 +10,8 @@ Matplotlib is imported here and nowhere else.
 
 from __future__ import annotations
 
+import sys
+import types
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -385,3 +387,20 @@ def render(runs: Sequence["StoredRun"], output: str | Path, *, title: str | None
         raise PlotError(f"{out}: cannot write the figure: {exc.strerror or exc}") from None
     return out
 
+
+class _CallableModule(types.ModuleType):
+    """The package ``bridgesim.plot``, callable as ``bridgesim.plot(ds_or_path, ax=None)`` (:func:`bridgesim.api.plot`).
+
+    ``bridgesim.plot`` is both this package (``bridgesim.plot.render``, the plotters) and the
+    API's function: importing the package makes it an attribute of ``bridgesim``, so the
+    package itself answers the call.
+    """
+
+    def __call__(self, ds_or_path, ax=None, *, title: str | None = None):
+        """Draw a run as ``bridgesim plot`` does and return the figure: see :func:`bridgesim.api.plot`."""
+        from bridgesim.api import plot
+
+        return plot(ds_or_path, ax=ax, title=title)
+
+
+sys.modules[__name__].__class__ = _CallableModule
