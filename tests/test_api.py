@@ -259,3 +259,15 @@ def test_progress_is_chosen_by_where_the_code_runs(monkeypatch):
     with progress.choose(lambda: progress.contextlib.nullcontext(lambda d, t, w: calls.append((d, t)))) as update:
         update(1, 1, "x")
     assert calls == [(1, 1)]
+
+
+def test_the_readme_shows_the_first_three_calls():
+    import re
+
+    text = (ROOT / "README.md").read_text()
+    section = text[text.index("## From Python"):]
+    section = section[:section.index("\n## ", 4)]
+    first = section[section.index("```python"):section.index("```\n", section.index("```python") + 9)]
+    assert [m for m in re.findall(r"bridgesim\.(\w+)\(", first)] == ["run", "plot", "open_run"]
+    for name in set(re.findall(r"bridgesim\.(\w+)\(", section)):
+        assert callable(getattr(bridgesim, name)), name
