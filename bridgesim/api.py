@@ -392,7 +392,9 @@ def sweep(config: Config, grid: Mapping[str, Any] | Sequence[str] | None = None,
         Axes: dotted key -> list of values (or a numpy array, or a spec ``"start:stop:num"`` /
         ``"v1,v2"``), or ``"key=spec"`` strings as given to ``--grid``.
     workers : int
-        Parallel workers (processes).
+        Parallel workers (processes).  Workers are forked on Linux while no numba thread pool runs in
+        this process, spawned otherwise: a spawned worker imports the calling script again, so a script
+        calls this under ``if __name__ == "__main__":`` (notebooks need nothing).
     executor : {"local", "dask"}
         A local process pool, or dask (``scheduler``: the address of an existing scheduler).
     scheduler : str, optional
@@ -463,7 +465,8 @@ def sweep(config: Config, grid: Mapping[str, Any] | Sequence[str] | None = None,
         if failures:
             p, rec = failures[0]
             error = rec.get("error") or rec["status"]
-            log = Path(rec["directory"]) / runs.LOG
+            if (Path(rec["directory"]) / runs.LOG).is_file():  # a crashed worker may have left none
+                log = Path(rec["directory"]) / runs.LOG
             msg += f"; first: {', '.join(f'{k}={v}' for k, v in p.values.items())}: {error} (details in {log})"
         raise RunError(msg, log=log, run_dir=summary.directory, error=error)
     return open_run(summary.directory)

@@ -268,6 +268,6 @@ def test_the_readme_shows_the_first_three_calls():
     section = text[text.index("## From Python"):]
     section = section[:section.index("\n## ", 4)]
     first = section[section.index("```python"):section.index("```\n", section.index("```python") + 9)]
-    assert [m for m in re.findall(r"bridgesim\.(\w+)\(", first)] == ["run", "plot", "open_run"]
+    assert re.findall(r"bridgesim\.(\w+)\(", first) == ["run", "plot", "open_run"]
     for name in set(re.findall(r"bridgesim\.(\w+)\(", section)):
         assert callable(getattr(bridgesim, name)), name
