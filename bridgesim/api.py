@@ -288,7 +288,9 @@ def open_run(path: str | os.PathLike) -> xarray.Dataset:
         Variables with their dimension names and CF attributes (``units`` as UDUNITS strings,
         ``long_name``; times are not decoded), values read on access; the root attributes hold
         the provenance, ``config_yaml`` and ``messages``; ``attrs["run_dir"]`` is the folder.
-        A ``run.h5`` that fails its checksum gives a warning, as ``bridgesim show`` does.
+        A ``run.h5`` that fails its checksum gives a warning, as ``bridgesim show`` does.  The file
+        stays open for reading while the dataset is used: ``ds.load()`` reads it all, ``ds.close()``
+        (or ``with bridgesim.open_run(path) as ds:``) releases it.
 
     Raises
     ------
