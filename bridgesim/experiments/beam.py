@@ -52,8 +52,12 @@ def _trains(exp: "Experiment"):
         raise ExperimentError("load.kind", "model.kind beam is loaded by trains: use load.kind: train")
     if exp.load.csv is not None and not Path(exp.load.csv).is_file():
         raise ExperimentError("load.csv", f"no such file: {exp.load.csv} (give a CSV of x_m, P_N, or use load.axles)")
+    from bridgesim.io.tables import TableError
+
     try:
         return trains_from_section(exp.load)
+    except TableError as exc:
+        raise ExperimentError(exc.key, exc.detail) from None
     except (ValueError, OSError) as exc:
         raise ExperimentError("load.csv" if exp.load.csv else "load.axles", str(exc)) from None
 

@@ -20,6 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
+from bridgesim.io.tables import Column, TableSpec, read_table
+
 
 @dataclass(frozen=True)
 class Train:
@@ -177,26 +179,27 @@ def custom_train(name: str, axles: list[tuple[float, float]] | np.ndarray, sourc
     return Train(name, x, a[:, 1].copy(), None, source)
 
 
-def read_csv(path: str | Path, name: str) -> Train:
-    """A real train from a CSV file of two columns ``x_m, P_N`` (an optional header line is skipped).
+#: the columns of a train CSV (:func:`read_csv`): axle position [m] and axle load [N], at most 10 000 axles
+TRAIN_CSV = TableSpec("train axle list", (
+    Column("x", "m", "axle position", order="non-decreasing"),
+    Column("P", "N", "axle load", minimum=0.0)), min_rows=1, max_rows=10_000)
+
+
+def read_csv(path: str | Path, name: str, key: str = "load.csv") -> Train:
+    """A real train from a CSV file of two columns ``x_m, P_N`` (:data:`TRAIN_CSV`, read by :mod:`bridgesim.io.tables`).
+
+    The header line ``x_m,P_N`` is optional (``x [m], P [N]`` and the like are accepted, other units are
+    refused); ``#`` lines are comments; further columns are ignored.  Positions must not decrease and
+    are measured from any origin (the train is shifted to its first axle); loads are finite and >= 0 N;
+    at most 10 000 axles.
 
     Raises
     ------
-    ValueError
-        If the file cannot be read as two numeric columns.
+    bridgesim.io.tables.TableError
+        A ``ValueError`` carrying ``key``, with one line naming the file, the row and the column.
     """
-    p = Path(path)
-    text = p.read_text().splitlines()
-    rows = [ln for ln in text if ln.strip() and not ln.lstrip().startswith("#")]
-    try:
-        float(rows[0].split(",")[0])
-    except (ValueError, IndexError):
-        rows = rows[1:]
-    try:
-        a = np.array([[float(v) for v in ln.split(",")[:2]] for ln in rows])
-    except ValueError as exc:
-        raise ValueError(f"{p}: expected two numeric columns x_m, P_N ({exc})") from None
-    return custom_train(name, a, source=str(p))
+    t = read_table(path, TRAIN_CSV, key)
+    return custom_train(name, np.column_stack([t["x"], t["P"]]), source=str(path))
 
 
 def trains_from_section(section) -> list[Train]:

@@ -307,3 +307,30 @@ def test_two_equal_spans_with_twelve_modes_validate():
     """The failing config of issue 26 (the antisymmetric mode j pi of equal spans was missed on AVX2)."""
     exp = _exp({"kind": "speed_sweep", "line_speed": 80.0}, model={**MODEL, "spans": [20.0, 20.0], "modes": 12})
     assert check(exp) == []
+
+
+@pytest.mark.parametrize(("rows", "says"), [
+    ("0,170000\n3,nan\n", "nan is not a finite number"),
+    ("0,170000\n3,-170000\n", "below the minimum 0"),
+    (None, "more than 10000 data rows"),
+])
+def test_a_bad_train_csv_exits_2_naming_load_csv_and_leaves_no_run(tmp_path, rows, says):
+    import subprocess
+    import sys
+    import time
+
+    csv = tmp_path / "train.csv"
+    csv.write_text("x_m,P_N\n" + (rows if rows is not None else "".join(f"{i},1e5\n" for i in range(1_000_000))))
+    cfg = yaml.safe_load((ROOT / "configs" / "railway_hslm.yaml").read_text())
+    cfg["load"] = {"kind": "train", "csv": str(csv)}
+    cfg["analysis"]["speeds"] = {"start": 60.0, "stop": 61.0, "num": 2}
+    cfg["output"] = {"dir": str(tmp_path / "runs")}
+    cp = tmp_path / "c.yaml"
+    cp.write_text(yaml.safe_dump(cfg))
+    t0 = time.perf_counter()
+    r = subprocess.run([sys.executable, "-m", "bridgesim", "run", str(cp)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2, r.stderr
+    assert "load.csv" in r.stderr and says in r.stderr and str(csv) in r.stderr
+    assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "runs").exists() or not any((tmp_path / "runs").rglob("*"))
+    assert time.perf_counter() - t0 < 10.0

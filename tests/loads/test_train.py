@@ -82,3 +82,42 @@ def test_csv_train_with_a_nan_or_negative_load_is_refused_naming_the_file(tmp_pa
 def test_a_train_with_some_zero_axles_is_a_train():
     t = custom_train("T", [[0.0, 0.0], [3.0, 1.0e5]])
     np.testing.assert_allclose(t.loads, [0.0, 1.0e5])
+
+
+def test_csv_train_without_header_and_with_comments(tmp_path):
+    p = tmp_path / "t.csv"
+    p.write_text("# a real train\n10,1.5e5\n13,1.5e5\n\n20,1e5\n")
+    t = read_csv(p, "real")
+    np.testing.assert_allclose(t.positions, [0, 3, 10])
+    np.testing.assert_allclose(t.loads, [1.5e5, 1.5e5, 1e5])
+
+
+@pytest.mark.parametrize(("text", "where"), [
+    ("x_m,P_N\n0,170000\n3,nan\n", "row 3, column 2 (P_N): nan is not a finite number"),
+    ("x_m,P_N\n0,170000\n3,-1e5\n", "row 3, column 2 (P_N): -100000 is below the minimum 0"),
+    ("x_m,P_N\n0,170000\n3,17O000\n", "row 3, column 2 (P_N): '17O000' is not a number"),
+    ("x_m,P_N\n3,170000\n0,170000\n", "row 3, column 1 (x_m): 0 follows 3"),
+    ("x_m,P_kN\n0,170\n", "row 1, column 2 (P_N): the header names 'P_kN'"),
+    ("x_m,P_N\n", "has no data rows"),
+])
+def test_a_bad_train_csv_names_the_row_the_column_and_the_key(tmp_path, text, where):
+    from bridgesim.io.tables import TableError
+
+    p = tmp_path / "t.csv"
+    p.write_text(text)
+    with pytest.raises(TableError) as info:
+        read_csv(p, "real")
+    assert info.value.key == "load.csv" and where in str(info.value) and str(p) in str(info.value)
+
+
+def test_a_train_csv_of_a_million_rows_is_refused_at_the_axle_limit(tmp_path):
+    import time
+
+    from bridgesim.io.tables import TableError
+
+    p = tmp_path / "t.csv"
+    p.write_text("x_m,P_N\n" + "".join(f"{i},1e5\n" for i in range(1_000_000)))
+    t0 = time.perf_counter()
+    with pytest.raises(TableError, match="more than 10000 data rows"):
+        read_csv(p, "long")
+    assert time.perf_counter() - t0 < 1.0
