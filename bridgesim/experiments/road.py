@@ -57,9 +57,14 @@ def _profile(exp: Experiment):
     if r.kind == "ramp":
         return R.Ramp(r.height, r.length, r.position)
     if r.kind == "csv":
+        from bridgesim.io.tables import TableError
+
         if not Path(r.path).is_file():
-            raise ExperimentError("load.roughness.path", f"no such file: {r.path} (a CSV with columns x, z in m)")
-        return R.CsvProfile(r.path)
+            raise ExperimentError("load.roughness.path", f"no such file: {r.path} (a CSV with columns x_m, z_m)")
+        try:
+            return R.CsvProfile(r.path)
+        except TableError as exc:
+            raise ExperimentError(exc.key, exc.detail) from None
     return R.FlatProfile()
 
 
@@ -149,11 +154,49 @@ def check(exp: Experiment) -> list[tuple[str, str]]:
     if w_v and adt * w_v >= 0.9 * _RK4_LIMIT:
         problems.append(("analysis.approach_dt", f"approach_dt = {adt:g} s is beyond the RK4 stability limit "
                          f"{_RK4_LIMIT / w_v:.3g} s of the vehicle"))
-    n_max = s.max_spatial_frequency()
-    if n_max and s.profile_spacing > 1.0 / (6.0 * n_max):
-        problems.append(("load.profile_spacing", f"{s.profile_spacing} m samples the shortest wavelength "
-                         f"1/{n_max:g} m with fewer than 6 points; use at most {1.0 / (6.0 * n_max):.3g} m"))
+    problems += _profile_problems(exp, s)
     return problems
+
+
+def _profile_problems(exp: Experiment, s) -> list[tuple[str, str]]:
+    """Whether the run's profile grid resolves the road (dotted key, message).
+
+    An analytic profile (ISO 8608 band, bump, ramp) is sampled with at least 6 grid points on its shortest
+    wavelength 1/n_max; an ISO band whose n_max lies above the grid's Nyquist frequency 1/(2 dx) names
+    ``load.roughness.band``.  A CSV profile is what the file holds: the grid must be at least as fine as the
+    file (``load.profile_spacing`` <= its smallest spacing), and the file must cover every wheel position,
+    from the rear axle at the start of the approach to the front axle when the rear one leaves the deck.
+    """
+    from bridgesim.loads.roughness import CsvProfile
+
+    dx = s.profile_spacing
+    p = s.profile
+    if isinstance(p, CsvProfile):
+        out = []
+        if dx > p.spacing * (1.0 + 1e-9):
+            out.append(("load.profile_spacing", f"{dx:g} m is coarser than the CSV profile {p.path}, sampled every "
+                        f"{p.spacing:g} m (at its closest rows): set load.profile_spacing to at most {p.spacing:g} m"))
+        veh = s.system.vehicle
+        need = (-s.approach - veh.length, s.system.length + veh.length)
+        have = p.extent
+        if have[0] > need[0] + 1e-9 or have[1] < need[1] - 1e-9:
+            out.append(("load.roughness.path", f"{p.path} covers x = {have[0]:g} .. {have[1]:g} m but the wheels travel "
+                        f"over x = {need[0]:g} .. {need[1]:g} m (load.approach {s.approach:g} m before the deck, the "
+                        f"{s.system.length:g} m deck and the {veh.length:g} m vehicle): extend the file or shorten "
+                        "load.approach"))
+        return out
+    n_max = s.max_spatial_frequency()
+    if not n_max:
+        return []
+    if exp.load.roughness.kind == "iso8608" and n_max > 0.5 / dx:
+        return [("load.roughness.band", f"n_max = {n_max:g} cycles/m is above the Nyquist frequency "
+                 f"{0.5 / dx:g} cycles/m of the profile grid (load.profile_spacing = {dx:g} m): lower n_max to at most "
+                 f"{1.0 / (6.0 * dx):.3g} cycles/m (6 samples per wavelength) or set load.profile_spacing to at most "
+                 f"{1.0 / (6.0 * n_max):.3g} m")]
+    if dx > 1.0 / (6.0 * n_max):
+        return [("load.profile_spacing", f"{dx} m samples the shortest wavelength "
+                 f"1/{n_max:g} m with fewer than 6 points; use at most {1.0 / (6.0 * n_max):.3g} m")]
+    return []
 
 
 def _point(exp: Experiment, s) -> float:

@@ -28,11 +28,12 @@ Coordinates: x [m] along the road, x = 0 at the left end of the bridge; z upward
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from pathlib import Path
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
+
+from bridgesim.io.tables import Column, TableSpec, read_table
 
 __all__ = [
     "ISO8608_CLASSES",
@@ -46,6 +47,7 @@ __all__ = [
     "Bump",
     "Ramp",
     "CsvProfile",
+    "PROFILE_CSV",
     "FlatProfile",
     "profile_grid",
 ]
@@ -238,35 +240,65 @@ class Ramp:
         return _cosine_shape(x, realisations, self.height, self.length, self.position, math.pi)
 
 
+#: the columns of a road-profile CSV (:class:`CsvProfile`): x [m] from the left end of the deck, strictly increasing,
+#: and the profile height z [m] (header ``x_m,z_m``, optional; ``r`` is accepted for z); 4 to 200 000 rows
+PROFILE_CSV = TableSpec("road profile", (
+    Column("x", "m", "distance from the left end of the deck", order="increasing"),
+    Column("z", "m", "profile height", aliases=("r",))), min_rows=4, max_rows=200_000)
+
+
 @dataclass(frozen=True)
 class CsvProfile:
-    """A measured profile from a CSV file with columns x [m], z [m].
+    """A measured profile from a CSV file with columns x [m], z [m] (:data:`PROFILE_CSV`).
 
-    A measured profile from a CSV file with columns x [m], z [m] (header optional), interpolated
-    by a not-a-knot cubic spline (scipy); constant at its end values outside its range.
+    The file is read once, at construction, by :func:`bridgesim.io.tables.read_table` (its rules: strict
+    UTF-8, finite numbers, x strictly increasing, at least 4 and at most 200 000 rows, size limit); a broken
+    rule raises a :class:`~bridgesim.io.tables.TableError` carrying ``key``.  The profile is the not-a-knot
+    cubic spline (scipy) through the points, constant at its end values outside them.
+
+    Resolution: the file is what it is.  Its shortest resolvable wavelength is twice its smallest spacing,
+    so its highest spatial frequency is the Nyquist frequency :attr:`n_max` = 1 / (2 dx_min), and a run
+    resolves it when its profile grid is at least as fine as the file (``load.profile_spacing`` <= dx_min,
+    checked by the road experiments); the wheels must stay on the file (:attr:`extent`).
     """
 
     path: str
+    key: str = "load.roughness.path"
+    x: NDArray[np.float64] = field(init=False, repr=False, compare=False)
+    z: NDArray[np.float64] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        t = read_table(self.path, PROFILE_CSV, self.key)
+        object.__setattr__(self, "x", t["x"])
+        object.__setattr__(self, "z", t["z"])
+
+    @property
+    def spacing(self) -> float:
+        """Smallest spacing of the file's x [m]."""
+        return float(np.min(np.diff(self.x)))
+
+    @property
+    def n_max(self) -> float:
+        """Highest spatial frequency the file resolves, 1 / (2 dx_min) [cycles/m]."""
+        return 0.5 / self.spacing
+
+    @property
+    def extent(self) -> tuple[float, float]:
+        """First and last x of the file [m]."""
+        return float(self.x[0]), float(self.x[-1])
 
     def data(self) -> tuple[NDArray, NDArray]:
-        """(x, z) as read, sorted by x."""
-        raw = np.genfromtxt(Path(self.path), delimiter=",", dtype=float)
-        if raw.ndim != 2 or raw.shape[1] < 2:
-            raise ValueError(f"{self.path}: expected two columns x, z")
-        raw = raw[np.all(np.isfinite(raw[:, :2]), axis=1)]
-        order = np.argsort(raw[:, 0])
-        x, z = raw[order, 0], raw[order, 1]
-        if x.size < 4 or np.any(np.diff(x) <= 0):
-            raise ValueError(f"{self.path}: needs at least 4 rows with strictly increasing x")
-        return x, z
+        """(x, z) as read."""
+        return self.x, self.z
 
     def sample(self, x, realisations: int, seed=None, first: int = 0) -> tuple[NDArray, NDArray]:
         """(r, r') at ``x`` from the spline, shape (realisations, len(x)) (every row alike)."""
         from scipy.interpolate import CubicSpline
 
-        xd, zd = self.data()
+        xd, zd = self.x, self.z
         sp = CubicSpline(xd, zd)
-        xc = np.clip(np.asarray(x, float), xd[0], xd[-1])
+        x = np.asarray(x, float)
+        xc = np.clip(x, xd[0], xd[-1])
         inside = (x >= xd[0]) & (x <= xd[-1])
         z = sp(xc)
         zp = np.where(inside, sp(xc, 1), 0.0)

@@ -125,3 +125,130 @@ def test_a_convoy_of_three_vehicles_crosses_with_its_spacings():
     # the deck phase lasts until the last vehicle (17 m behind the front axle) has left the 25 m span
     assert r.coords["time"].data[-1] == pytest.approx((5.0 + 25.0 + 17.0) / 15.0, abs=r.attrs["dt"])
     assert r.variables["vehicle_displacement"].data.shape[1] == 4 + 1
+
+
+# --- measured (CSV) road profiles ---------------------------------------------------------------
+
+RAMP = {"kind": "ramp", "height": 0.01, "length": 2.0, "position": 8.0}
+
+
+def _ramp_csv(path, x0=-12.0, x1=40.0, dx=0.02):
+    """The analytic ramp RAMP sampled every dx [m] on [x0, x1], written as a CSV profile."""
+    from bridgesim.loads.roughness import Ramp
+
+    x = x0 + dx * np.arange(int(round((x1 - x0) / dx)) + 1)
+    z = Ramp(RAMP["height"], RAMP["length"], RAMP["position"]).sample(x, 1)[0][0]
+    path.write_text("x_m,z_m\n" + "".join(f"{a!r},{b!r}\n" for a, b in zip(x.tolist(), z.tolist())))
+    return path
+
+
+def _yang_yau(roughness, **analysis):
+    cfg = yaml.safe_load((ROOT / "configs" / "yang_yau_1997.yaml").read_text())
+    cfg["load"].update(approach=10.0, roughness=roughness)
+    cfg["analysis"].update(dt=2.0e-4, **analysis)
+    return cfg
+
+
+def _cli_run(tmp_path, cfg):
+    import subprocess
+    import sys
+
+    from bridgesim.io.hdf5 import read_result
+
+    p = tmp_path / "c.yaml"
+    p.write_text(yaml.safe_dump(cfg))
+    r = subprocess.run([sys.executable, "-m", "bridgesim", "run", str(p), "-o", str(tmp_path / "runs")],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    return read_result(Path(r.stdout.strip().splitlines()[-1]) / "run.h5")
+
+
+def test_a_csv_road_runs_end_to_end_and_gives_the_deck_response_of_the_same_ramp_given_analytically(tmp_path):
+    """Sprung mass (Yang & Yau) over a 10 mm half-cosine ramp on the deck: CSV of the ramp every 20 mm vs the ramp.
+
+    Same step (2e-4 s) in both runs, so the difference is the profile's: the spline through 20 mm samples of the
+    ramp (C1, its curvature jumps at both ends) moves the deflection history by under 1e-6 of its peak and the
+    tyre force by under 1e-4 of its peak, while the ramp itself changes the deflection by about 45 %.
+    """
+    csv = _ramp_csv(tmp_path / "ramp.csv")
+    stored = _cli_run(tmp_path, _yang_yau({"kind": "csv", "path": str(csv)}))
+    ref = run_analysis(validate(_yang_yau(RAMP)))
+    flat = run_analysis(validate(_yang_yau({"kind": "none"})))
+    d, d_ref = stored.variables["displacement"].data, ref.variables["displacement"].data
+    peak = np.abs(d_ref).max()
+    assert d.shape == d_ref.shape
+    assert np.abs(d - d_ref).max() < 1e-6 * peak
+    assert np.abs(d_ref - flat.variables["displacement"].data).max() > 0.3 * peak  # the ramp matters
+    f, f_ref = stored.variables["contact_force"].data, ref.variables["contact_force"].data
+    assert np.abs(f - f_ref).max() < 1e-4 * np.abs(f_ref).max()
+
+
+def test_a_csv_road_vbi_monte_carlo_runs_end_to_end_and_matches_the_ramp(tmp_path):
+    csv = _ramp_csv(tmp_path / "ramp.csv")
+    mc = {"kind": "vbi_monte_carlo", "speeds": {"start": 20.0, "stop": 30.0, "num": 2}, "realisations": 2}
+    cfg = _yang_yau({"kind": "csv", "path": str(csv)})
+    cfg["analysis"] = {**mc, "dt": 2.0e-4}
+    stored = _cli_run(tmp_path, cfg)
+    ref_cfg = _yang_yau(RAMP)
+    ref_cfg["analysis"] = {**mc, "dt": 2.0e-4}
+    ref = run_analysis(validate(ref_cfg))
+    daf = stored.variables["daf"].data
+    assert daf.shape == (2, 2) and np.all(daf[:, 0] == daf[:, 1])  # a measured road is one road
+    np.testing.assert_allclose(daf, ref.variables["daf"].data, rtol=1e-6)
+    assert any("deterministic" in m for m in stored.attrs["messages"].split("\n"))
+
+
+def _csv_problem(tmp_path, text, **load):
+    p = tmp_path / "p.csv"
+    p.write_bytes(text if isinstance(text, bytes) else text.encode())
+    cfg = _yang_yau({"kind": "csv", "path": str(p)})
+    cfg["load"].update(load)
+    problems = check(validate(cfg))
+    assert len(problems) == 1, problems
+    return problems[0]
+
+
+@pytest.mark.parametrize(("text", "says"), [
+    ("", "has no data rows"),
+    (b"x_m,z_m\n-20,0\n0,0\n20\xe9,0\n40,0\n", "row 4: is not UTF-8"),
+    ("-20,0\n0,0\n20,O.1\n40,0\n", "row 3, column 2 (z_m): 'O.1' is not a number"),
+    ("-20,0\n20,0\n0,0\n40,0\n", "row 3, column 1 (x_m): 0 follows 20"),
+    ("-20,0\n40,0\n", "has 2 data row(s)"),
+    ("-20,0\n0,-inf\n20,0\n40,0\n", "row 2, column 2 (z_m): -inf is not a finite number"),
+    ("-20,0\n-19.99,0\n20,0\n40,0\n", "0.02 m is coarser than the CSV profile"),
+    ("0,0\n1,0\n2,0\n40,0\n", "covers x = 0 .. 40 m but the wheels travel over x = -10 .. 25 m"),
+])
+def test_each_bad_csv_road_is_refused_with_its_own_message(tmp_path, text, says):
+    key, msg = _csv_problem(tmp_path, text)
+    assert key == ("load.profile_spacing" if "coarser" in says else "load.roughness.path")
+    assert says in msg
+
+
+def test_a_million_row_csv_road_is_refused_at_the_row_limit(tmp_path):
+    key, msg = _csv_problem(tmp_path, "".join(f"{i * 1e-4 - 20:.4f},0\n" for i in range(1_000_000)))
+    assert key == "load.roughness.path" and "more than 200000 data rows" in msg
+
+
+def test_a_bad_csv_road_exits_2_naming_the_key_without_a_run_folder(tmp_path):
+    import subprocess
+    import sys
+
+    p = tmp_path / "p.csv"
+    p.write_text("x_m,z_m\n-20,0\n0,nan\n20,0\n40,0\n")
+    cp = tmp_path / "c.yaml"
+    cp.write_text(yaml.safe_dump(_yang_yau({"kind": "csv", "path": str(p)})))
+    r = subprocess.run([sys.executable, "-m", "bridgesim", "run", str(cp), "-o", str(tmp_path / "runs")],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert r.stderr.strip().count("\n") == 0 and "load.roughness.path" in r.stderr and "row 3, column 2" in r.stderr
+    assert not (tmp_path / "runs").exists()
+
+
+def test_an_iso_band_above_the_grid_nyquist_names_the_band():
+    exp = _exp({"kind": "vehicle_passage"}, load={"kind": "vehicle", "vehicle": {"kind": "truck_2axle"}, "speed": 20.0,
+                                                  "roughness": {"kind": "iso8608", "class": "A", "band": [0.011, 40.0]}})
+    (key, msg), = check(exp)
+    assert key == "load.roughness.band" and "above the Nyquist frequency 25 cycles/m" in msg
+    exp = _exp({"kind": "vehicle_passage"}, load={"kind": "vehicle", "vehicle": {"kind": "truck_2axle"}, "speed": 20.0,
+                                                  "roughness": {"kind": "iso8608", "class": "A", "band": [0.011, 10.0]}})
+    assert [k for k, _ in check(exp)] == ["load.profile_spacing"]

@@ -91,3 +91,36 @@ def test_csv_profile_is_interpolated_by_a_cubic_spline(tmp_path):
     assert z[0, 0] == pytest.approx(0.01 * math.sin(2.55), abs=1e-6)
     assert zp[0, 0] == pytest.approx(0.005 * math.cos(2.55), abs=1e-5)
     assert zp[0, 1] == 0.0  # flat beyond the data
+
+
+def test_csv_profile_spline_reproduces_a_cubic_on_uneven_rows_and_reports_its_nyquist(tmp_path):
+    xs = np.array([0.0, 0.3, 0.5, 1.2, 1.9, 2.0, 3.1])
+    path = tmp_path / "p.csv"
+    path.write_text("x [m],r [m]\n" + "".join(f"{float(a)!r},{float(1e-3 * (a**3 - 2 * a))!r}\n" for a in xs))
+    p = R.CsvProfile(str(path))
+    x = np.array([0.1, 1.5, 2.7])
+    z, zp = p.sample(x, 2)
+    np.testing.assert_allclose(z[1], 1e-3 * (x**3 - 2 * x), rtol=1e-12, atol=1e-15)  # not-a-knot: exact on a cubic
+    np.testing.assert_allclose(zp[0], 1e-3 * (3 * x**2 - 2), rtol=1e-12)
+    assert p.spacing == pytest.approx(0.1) and p.n_max == pytest.approx(5.0) and p.extent == (0.0, 3.1)
+
+
+@pytest.mark.parametrize(("text", "says"), [
+    ("", "has no data rows"),
+    (b"x_m,z_m\n0,0\n1,0\n2,0\xff\n3,0\n", "row 4: is not UTF-8"),
+    ("0,0\n1,0\n2,zero\n3,0\n", "row 3, column 2 (z_m): 'zero' is not a number"),
+    ("0,0\n1,0\n3,0\n2,0\n", "row 4, column 1 (x_m): 2 follows 3"),
+    ("0,0\n1,0\n2,0\n", "has 3 data row(s); a road profile needs at least 4"),
+    ("0,0\n1,0\n2,inf\n3,0\n", "row 3, column 2 (z_m): inf is not a finite number"),
+    (None, "row 200002: has more than 200000 data rows"),
+])
+def test_each_bad_profile_csv_gets_its_own_message_with_the_key(tmp_path, text, says):
+    from bridgesim.io.tables import TableError
+
+    path = tmp_path / "p.csv"
+    if text is None:
+        text = "x_m,z_m\n" + "".join(f"{i * 0.01:.2f},0\n" for i in range(1_000_000))
+    path.write_bytes(text if isinstance(text, bytes) else text.encode())
+    with pytest.raises(TableError) as info:
+        R.CsvProfile(str(path))
+    assert info.value.key == "load.roughness.path" and says in str(info.value) and str(path) in str(info.value)

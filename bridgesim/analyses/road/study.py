@@ -46,7 +46,8 @@ class VbiStudy:
         """Highest spatial frequency of the profile [cycles/m].
 
         Highest spatial frequency of the profile [cycles/m]: the ISO band's n_max, 2/length for a bump or
-        ramp, the Nyquist-quarter 1/(4 dx) for a CSV profile, 0 for a smooth road.
+        ramp, the file's own Nyquist frequency 1/(2 dx_min) for a CSV profile (dx_min its smallest spacing,
+        whatever ``profile_spacing`` the run samples it at), 0 for a smooth road.
         """
         p = self.profile
         if isinstance(p, Iso8608):
@@ -54,7 +55,7 @@ class VbiStudy:
         if isinstance(p, (Bump, Ramp)):
             return 2.0 / p.length
         if isinstance(p, CsvProfile):
-            return 1.0 / (4.0 * self.profile_spacing)
+            return p.n_max
         return 0.0
 
     def steps(self, v_max: float) -> tuple[float, float]:
