@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import ConfigDict, Field, model_validator
+from pydantic import ConfigDict, Field, field_validator, model_validator
 
 from bridgesim.config.base import AnalysisSection, Range, Section
 
@@ -77,6 +77,16 @@ class HalfCarVehicle(Section):
     body_mass: float = Field(gt=0, description="[kg]")
     pitch_inertia: float = Field(gt=0, description="[kg m^2]")
     axles: list[HalfCarAxle] = Field(min_length=2, description="the axles, in any order")
+
+    @field_validator("axles")
+    @classmethod
+    def _two_positions(cls, v: list[HalfCarAxle]) -> list[HalfCarAxle]:
+        pos = {a.position for a in v}
+        if len(pos) < 2:
+            raise ValueError(f"every axle stands at position {v[0].position:g} m, so nothing resists the body's pitch "
+                             "(the stiffness matrix is singular): place the axles at two or more positions, e.g. "
+                             "2.5 and -2.5 m, or use a quarter_car for one axle line")
+        return v
 
 
 class Truck2Axle(Section):

@@ -68,6 +68,24 @@ def _profile(exp: Experiment):
     return R.FlatProfile()
 
 
+def _standing(vehicle, key: str, gravity: float) -> None:
+    """Refuse a vehicle whose static equilibrium needs an upward (negative) tyre force: it cannot stand on a road.
+
+    Raises
+    ------
+    ExperimentError
+        Naming ``key.axles`` (the axle positions put the centre of mass outside the axles).
+    """
+    w = vehicle.static_axle_loads(gravity)
+    bad = np.flatnonzero(w < 0)
+    if bad.size:
+        a = int(bad[0])
+        raise ExperimentError(f"{key}.axles", f"the static equilibrium needs an upward tyre force of {w[a] / 1e3:.3g} kN "
+                              f"on axle {a + 1} (front first; axle loads " + ", ".join(f"{x / 1e3:.3g}" for x in w)
+                              + " kN): the body's centre of mass lies outside its axles; place axles ahead of and "
+                              "behind it (positions of both signs)")
+
+
 def study(exp: Experiment):
     """The :class:`~bridgesim.analyses.road.VbiStudy` of an experiment.
 
@@ -89,6 +107,8 @@ def study(exp: Experiment):
     except ValueError as exc:
         raise ExperimentError("model", str(exc)) from None
     vehicles = [_vehicle(ld.vehicle, ld.gravity)] + [_vehicle(m.vehicle, ld.gravity) for m in ld.convoy]
+    for i, v in enumerate(vehicles):
+        _standing(v, "load.vehicle" if i == 0 else f"load.convoy.{i - 1}.vehicle", ld.gravity)
     veh = convoy(vehicles, [m.spacing for m in ld.convoy])
     system = VbiSystem(modes, float(modes.length), veh, ld.gravity, ld.contact)
     seed = np.random.SeedSequence(exp.seed, spawn_key=tuple(exp.seed_spawn_key))

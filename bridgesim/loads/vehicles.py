@@ -306,8 +306,16 @@ def half_car(body_mass: float, pitch_inertia: float, axles: list[tuple[float, fl
 
     Body bounce and pitch over axles ``(distance ahead of the centre of mass [m], k_s, c_s, axle mass,
     k_t, c_t)``; coordinates body_bounce, body_pitch, axle1..n (front first).
+
+    Raises
+    ------
+    ValueError
+        If every axle stands at one position (the pitch would have no stiffness).
     """
     ahead = [a[0] for a in axles]
+    if len(set(ahead)) < 2:
+        raise ValueError("a half car needs its axles at two or more positions: with every axle at one position "
+                         "nothing resists the pitch")
     front = max(ahead)
     order = np.argsort(-np.asarray(ahead))
     ax = [Axle(0, front - axles[i][0], axles[i][1], axles[i][2], axles[i][3], axles[i][4], axles[i][5]) for i in order]

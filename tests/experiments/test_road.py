@@ -252,3 +252,33 @@ def test_an_iso_band_above_the_grid_nyquist_names_the_band():
     exp = _exp({"kind": "vehicle_passage"}, load={"kind": "vehicle", "vehicle": {"kind": "truck_2axle"}, "speed": 20.0,
                                                   "roughness": {"kind": "iso8608", "class": "A", "band": [0.011, 10.0]}})
     assert [k for k, _ in check(exp)] == ["load.profile_spacing"]
+
+
+@pytest.mark.parametrize(("setting", "says"), [
+    ("load.vehicle.axles.1.position=2.5", "nothing resists the body's pitch"),
+    ("load.vehicle.axles.1.position=1.0", "upward tyre force of -59.8 kN on axle 1"),
+])
+def test_a_half_car_that_cannot_stand_names_its_axles(tmp_path, setting, says):
+    """Both axles at one position: no pitch stiffness.  Both ahead of the centre of mass: by the lever rule the
+    front axle (2.5 m ahead) carries W_1 = -M g (1.0 / 1.5) + m_a g = -68.6 + 8.8 = -59.8 kN, an uplift."""
+    import subprocess
+    import sys
+
+    cfg = yaml.safe_load((ROOT / "configs" / "road_vbi.yaml").read_text())
+    p = tmp_path / "c.yaml"
+    p.write_text(yaml.safe_dump(cfg))
+    r = subprocess.run([sys.executable, "-m", "bridgesim", "validate", str(p), "--set", setting],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2 and "Traceback" not in r.stderr and "LinAlgError" not in r.stderr
+    assert "load.vehicle.axles" in r.stderr and says in r.stderr
+
+
+def test_a_convoy_member_that_cannot_stand_names_its_own_key():
+    bad = {"kind": "half_car", "body_mass": 1000.0, "pitch_inertia": 500.0,
+           "axles": [{"position": p, "suspension_stiffness": 1e5, "axle_mass": 50.0, "tyre_stiffness": 1e6}
+                     for p in (3.0, 1.0)]}
+    load = {"kind": "vehicle", "vehicle": {"kind": "truck_2axle"}, "speed": 20.0,
+            "convoy": [{"vehicle": {"kind": "sprung_mass", "mass": 2000.0, "stiffness": 2e5}, "spacing": 8.0},
+                       {"vehicle": bad, "spacing": 5.0}]}
+    (key, msg), = check(_exp({"kind": "vehicle_passage"}, load=load))
+    assert key == "load.convoy.1.vehicle.axles" and "upward tyre force" in msg

@@ -60,3 +60,9 @@ def test_convoy_places_each_vehicle_behind_the_one_ahead_with_its_gap():
     assert c.n_dof == 4 + 8 + 1
     assert c.static_axle_loads().sum() == pytest.approx(
         (V.truck_2axle().total_mass() + V.truck_5axle().total_mass() + 1000) * G, rel=1e-12)
+
+
+def test_a_half_car_with_every_axle_at_one_position_is_refused():
+    axle = (1e5, 0.0, 50.0, 1e6, 0.0)
+    with pytest.raises(ValueError, match="two or more positions"):
+        V.half_car(1000.0, 500.0, [(1.0, *axle), (1.0, *axle)])
