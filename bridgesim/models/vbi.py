@@ -50,6 +50,7 @@ v        speed [m/s];  h step [s]
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Literal, Protocol
 
@@ -514,14 +515,29 @@ def _kernel_args(system: VbiSystem, tables: PassageTables, grid: ProfileGrid, z0
     )
 
 
-def run_batch(system: VbiSystem, tables: PassageTables, grid: ProfileGrid, z0: NDArray, points: NDArray) -> dict[str, NDArray]:
-    """All passages over speeds x realisations in one parallel kernel.
+#: deck and approach steps (summed over the passages) of one kernel call of :func:`run_batch`: about 0.3 s on
+#: two threads, so that an interrupt (SIGTERM, Ctrl-C) is served that soon rather than when the whole batch ends
+STEPS_PER_CALL = 1_000_000
+
+
+def run_batch(system: VbiSystem, tables: PassageTables, grid: ProfileGrid, z0: NDArray, points: NDArray,
+              steps_per_call: int = STEPS_PER_CALL,
+              after_call: Callable[[int, int], None] | None = None) -> dict[str, NDArray]:
+    """All passages over speeds x realisations, in parallel kernel calls over blocks of realisations.
+
+    Each call runs every speed for a block of realisations, with about ``steps_per_call`` RK4 steps in all;
+    Python runs between the calls, so a signal handler (the CLI's SIGTERM) acts within one call.  Every
+    passage depends only on its speed and its profile row, so the results are bit-identical for any block size.
 
     Parameters
     ----------
     grid : ProfileGrid with n_realisations rows (realisation r is the same road at every speed)
     z0 : (n_realisations, n_dof) initial vehicle state, see :func:`initial_vehicle_state`
     points : (n_points,) deck points [m] whose maximum deflection is tracked
+    steps_per_call : int
+        Target number of steps of one kernel call (at least one realisation per call).
+    after_call : callable, optional
+        ``after_call(realisations_done, n_realisations)`` after each call.
 
     Returns
     -------
@@ -532,10 +548,19 @@ def run_batch(system: VbiSystem, tables: PassageTables, grid: ProfileGrid, z0: N
     """
     kw = _kernel_args(system, tables, grid, z0, points)
     nr = grid.z.shape[0]
+    ns = tables.speeds.size
     npt = kw["phi_pts"].shape[1]
-    stats = np.zeros((tables.speeds.size * nr, npt + 4))
-    _batch(nr, stats=stats, **kw)
-    stats = stats.reshape(tables.speeds.size, nr, npt + 4)
+    per_road = int(np.sum(tables.n_steps) + np.sum(tables.n_approach)) + ns
+    block = int(min(nr, max(1, steps_per_call // max(per_road, 1))))
+    stats = np.zeros((ns, nr, npt + 4))
+    pz, pzp, z0s = kw.pop("pz"), kw.pop("pzp"), kw.pop("z0")
+    for lo in range(0, nr, block):
+        hi = min(nr, lo + block)
+        part = np.zeros((ns * (hi - lo), npt + 4))
+        _batch(hi - lo, pz=pz[lo:hi], pzp=pzp[lo:hi], z0=z0s[lo:hi], stats=part, **kw)
+        stats[:, lo:hi] = part.reshape(ns, hi - lo, npt + 4)
+        if after_call is not None:
+            after_call(hi, nr)
     return {
         "max_deflection": stats[:, :, :npt],
         "force_ratio_max": stats[:, :, npt],

@@ -282,3 +282,34 @@ def test_a_convoy_member_that_cannot_stand_names_its_own_key():
                        {"vehicle": bad, "spacing": 5.0}]}
     (key, msg), = check(_exp({"kind": "vehicle_passage"}, load=load))
     assert key == "load.convoy.1.vehicle.axles" and "upward tyre force" in msg
+
+
+def test_sigterm_during_a_vbi_monte_carlo_is_served_between_kernel_calls(tmp_path):
+    """3000 roads x 13 speeds take about 30 s in one kernel call; SIGTERM mid-run ends it within a few seconds."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    proc = subprocess.Popen([sys.executable, "-m", "bridgesim", "run", str(ROOT / "configs" / "road_vbi.yaml"), "-o",
+                             str(tmp_path / "runs"), "--set", "analysis.realisations=3000"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 120
+        while not any("parameter approach_dt" in p.read_text() for p in (tmp_path / "runs").rglob("log.txt")):
+            assert proc.poll() is None and time.monotonic() < deadline
+            time.sleep(0.2)
+        time.sleep(4.0)  # into the profiles and the kernel calls
+        assert proc.poll() is None
+        t0 = time.monotonic()
+        proc.send_signal(signal.SIGTERM)
+        out, err = proc.communicate(timeout=60)
+        waited = time.monotonic() - t0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    assert proc.returncode == 130 and "interrupted" in err and "Traceback" not in err
+    assert waited < 5.0
+    assert not list((tmp_path / "runs").rglob("run.h5*"))
+

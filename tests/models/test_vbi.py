@@ -200,3 +200,24 @@ def test_loss_of_contact_is_detected_counted_and_clipped_when_unilateral():
     assert hu.stats[3] >= 1 and hu.force.min() >= 0.0
     flat = _history(bil, 30.0, 1e-4, _flat())[1]
     assert flat.stats[3] == 0
+
+
+def test_run_batch_in_blocks_of_roads_is_bit_identical_to_one_call_and_reports_each_block():
+    """Kernel calls over blocks of realisations (the interrupt points) give the bits of one call over all of them."""
+    modes = SimplySupportedModes(L, EI, MASS, 4, 0.02)
+    system = vbi.VbiSystem(modes, L, V.truck_2axle())
+    speeds = np.array([15.0, 25.0])
+    tab = vbi.passage_tables(system, speeds, 1e-3, 5.0, 0.0, 5e-3)
+    grid = R.profile_grid(R.Iso8608("C"), -12.0, L + 12.0, 0.05, 7, np.random.SeedSequence(3))
+    z0 = vbi.initial_vehicle_state(system, grid, 5.0)
+    pts = np.array([L / 2, L / 3])
+    one = vbi.run_batch(system, tab, grid, z0, pts, steps_per_call=10**12)
+    calls = []
+    blocks = vbi.run_batch(system, tab, grid, z0, pts, steps_per_call=1, after_call=lambda d, n: calls.append((d, n)))
+    assert calls == [(k, 7) for k in range(1, 8)]  # one road per call
+    three = vbi.run_batch(system, tab, grid, z0, pts, steps_per_call=3 * int(tab.n_steps.sum() + tab.n_approach.sum() + 2))
+    for k in one:
+        assert one[k].shape[:2] == (2, 7)
+        np.testing.assert_array_equal(blocks[k], one[k])
+        np.testing.assert_array_equal(three[k], one[k])
+    assert np.all(one["max_deflection"] > 0) and not np.all(one["max_deflection"][:, 0] == one["max_deflection"][:, 1])

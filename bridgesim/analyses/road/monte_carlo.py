@@ -1,4 +1,4 @@
-"""DAF statistics over speeds x road realisations: every passage in one numba batch."""
+"""DAF statistics over speeds x road realisations: the passages in numba kernel calls of about 0.3 s each."""
 
 from __future__ import annotations
 
@@ -48,9 +48,9 @@ def vbi_monte_carlo(study: VbiStudy, speeds: np.ndarray, realisations: int, poin
         n = min(block, realisations - done)
         grid = study.grid(v_max, n, first=done)
         z0 = initial_vehicle_state(sysm, grid, study.approach)
-        parts.append(run_batch(sysm, tables, grid, z0, pts))
+        parts.append(run_batch(sysm, tables, grid, z0, pts,
+                               after_call=lambda k, _n, d=done: progress(d + k, realisations, "road realisations")))
         done += n
-        progress(done, realisations, "road realisations")
     out = {k: np.concatenate([p[k] for p in parts], axis=1) for k in parts[0]}
     dmax = out["max_deflection"][:, :, 0]
     msgs: list[str] = []
@@ -85,7 +85,7 @@ def vbi_monte_carlo(study: VbiStudy, speeds: np.ndarray, realisations: int, poin
         attrs={"point": float(point), "dt": float(tables.dt), "approach": float(study.approach),
                "vehicle": veh.name, "vehicle_reference": veh.reference, "contact": sysm.contact,
                "realisations": int(realisations), "common_random_numbers": 1,
-               "scheme": "classical RK4 on the coupled first-order system, fixed step; one numba batch (prange "
+               "scheme": "classical RK4 on the coupled first-order system, fixed step; numba batches (prange "
                "over passages)"},
         messages=tuple(msgs),
     )
