@@ -313,3 +313,19 @@ def test_sigterm_during_a_vbi_monte_carlo_is_served_between_kernel_calls(tmp_pat
     assert waited < 5.0
     assert not list((tmp_path / "runs").rglob("run.h5*"))
 
+
+def test_a_loss_of_contact_message_says_how_far_the_tyre_force_went_below_zero():
+    load = {"kind": "vehicle", "vehicle": {"kind": "quarter_car", "body_mass": 400.0, "suspension_stiffness": 3e4,
+            "suspension_damping": 2e3, "axle_mass": 50.0, "tyre_stiffness": 2e5}, "speed": 30.0,
+            "roughness": {"kind": "bump", "height": 0.1, "length": 1.0, "position": 10.0}, "approach": 5.0}
+    r = run_analysis(_exp({"kind": "vehicle_passage"}, load=load))
+    f = r.variables["contact_force"].data
+    assert f.min() < 0
+    (msg,) = [m for m in r.messages if "loss of contact" in m]
+    assert f"lowest tyre force {f.min() / 1e3:.3g} kN, axle 1" in msg and "not physical" in msg
+    mc = run_analysis(_exp({"kind": "vbi_monte_carlo", "speeds": {"start": 20.0, "stop": 30.0, "num": 2},
+                            "realisations": 1}, load=load))
+    ratio = mc.variables["contact_force_ratio_min"].data
+    (msg,) = [m for m in mc.messages if m.startswith("loss of contact")]
+    v = mc.coords["speed"].data[np.argmin(ratio.min(axis=1))]
+    assert f"lowest tyre force {ratio.min():.3g} times the static axle load, at {v:g} m/s on road 0" in msg

@@ -61,7 +61,10 @@ def vbi_monte_carlo(study: VbiStudy, speeds: np.ndarray, realisations: int, poin
     losses = out["contact_losses"]
     if losses.sum() > 0:
         bad = np.flatnonzero(losses.sum(axis=1) > 0)
-        msgs += contact_messages(int(losses.sum()), "(see contact_losses)", sysm.contact)
+        s_low, r_low = np.unravel_index(int(np.argmin(out["force_ratio_min"])), out["force_ratio_min"].shape)
+        lowest = (f"lowest tyre force {out['force_ratio_min'][s_low, r_low]:.3g} times the static axle load, at "
+                  f"{speeds[s_low]:g} m/s on road {r_low}")
+        msgs += contact_messages(int(losses.sum()), "(see contact_losses)", sysm.contact, lowest)
         msgs.append(f"passages with a loss of contact: {int((losses > 0).sum())} of {losses.size}, at speeds "
                     + ", ".join(f"{speeds[s]:g}" for s in bad[:10]) + (" ..." if bad.size > 10 else "") + " m/s")
     veh = sysm.vehicle

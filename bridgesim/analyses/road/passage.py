@@ -12,14 +12,15 @@ from bridgesim.analyses.road.study import VbiStudy
 from bridgesim.models.vbi import initial_vehicle_state, run_history, static_response
 
 
-def contact_messages(losses: int, axles: str, contact: str) -> list[str]:
-    """The run message of ``losses`` loss-of-contact events (tyre force < 0)."""
+def contact_messages(losses: int, axles: str, contact: str, lowest: str = "") -> list[str]:
+    """The run message of ``losses`` loss-of-contact events (tyre force < 0); ``lowest`` says how far below zero."""
     if losses <= 0:
         return []
     what = ("the tyre force was clipped at zero (load.contact: unilateral, the wheel flew)" if contact == "unilateral"
             else "the bilateral tyre pulled on the road, which a real tyre cannot: the results past that instant are "
             "not physical; use load.contact: unilateral, a smoother road class or a lower speed")
-    return [f"loss of contact (tyre force < 0) {losses} time(s) on the deck, axle(s) {axles}: {what}"]
+    low = f" ({lowest})" if lowest and contact != "unilateral" else ""
+    return [f"loss of contact (tyre force < 0) {losses} time(s) on the deck, axle(s) {axles}{low}: {what}"]
 
 
 def vehicle_passage(study: VbiStudy, speed: float, points: NDArray[np.float64], realisation: int = 0) -> Result:
@@ -59,7 +60,9 @@ def vehicle_passage(study: VbiStudy, speed: float, points: NDArray[np.float64], 
     w = sysm.static_loads
     losses = int(hist.stats[len(points) + 2])
     lost_axles = np.flatnonzero((hist.force < 0).any(axis=0))
-    msgs = contact_messages(losses, ", ".join(str(a + 1) for a in lost_axles), sysm.contact)
+    k, a = np.unravel_index(int(np.argmin(hist.force)), hist.force.shape)
+    lowest = f"lowest tyre force {hist.force[k, a] / 1e3:.3g} kN, axle {a + 1} at t = {hist.time[k]:.3g} s"
+    msgs = contact_messages(losses, ", ".join(str(a + 1) for a in lost_axles), sysm.contact, lowest)
     with np.errstate(divide="ignore", invalid="ignore"):
         daf = np.where(max_st > 0, max_dyn / max_st, np.nan)
     if np.any(max_st <= 0):
