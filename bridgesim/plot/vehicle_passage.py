@@ -1,50 +1,73 @@
 """One vehicle passage (layout ``vehicle_passage``).
 
 One vehicle passage (layout ``vehicle_passage``): deflection (with the quasi-static one), deck
-acceleration, tyre contact forces and vehicle coordinates against time.
+acceleration, tyre contact forces (with the static axle loads) and the profile under each axle, the
+vehicle's bounce and axle coordinates [mm] and, on their own axis, its pitch angles [mrad], against time.
+A run whose messages say its results are not physical (a bilateral tyre that pulled) carries that warning.
 """
 
 from __future__ import annotations
 
 from bridgesim.plot import label, legend
+from bridgesim.plot.daf_statistics import warn, wrapped
 
 
 def draw(plt, runs):
-    """Four panels over time of the first run: deflection, acceleration, tyre forces, vehicle coordinates."""
+    """Six panels over time of the first run (five when the vehicle has no pitch coordinate)."""
     r = runs[0]
     t = r.coords["time"]
     pts = r.coords["point"].data
-    fig, axes = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
-    (a1, a2), (a3, a4) = axes
+    z = r.variables["vehicle_displacement"]
+    names = str(z.attrs.get("dof_names", "")).split(", ")
+    names = [names[d] if d < len(names) and names[d] else f"dof {d}" for d in range(z.data.shape[1])]
+    pitch = [d for d, nm in enumerate(names) if "pitch" in nm]
+    fig, axes = plt.subplots(3, 2, figsize=(11.5, 10), sharex=True)
+    (a1, a2), (a3, a4), (a5, a6) = axes
     for j, p in enumerate(pts):
         line, = a1.plot(t.data, r.variables["displacement"].data[:, j] * 1e3, lw=1, label=f"x = {p:g} m")
         if "static_displacement" in r.variables:
             a1.plot(t.data, r.variables["static_displacement"].data[:, j] * 1e3, "--", lw=0.8, color=line.get_color(),
-                    label=f"static, x = {p:g} m")
+                    label=f"quasi-static, x = {p:g} m")
         a2.plot(t.data, r.variables["acceleration"].data[:, j], lw=0.8, label=f"x = {p:g} m")
-    a1.set_ylabel("deflection (positive downwards) [mm]")
-    a2.set_ylabel(label(r.variables["acceleration"]))
+    a1.set_ylabel(wrapped("deck deflection (positive downwards) [mm]", 30))
+    a2.set_ylabel(wrapped(label(r.variables["acceleration"]), 30))
     f = r.variables["contact_force"].data
     w = r.variables["static_axle_load"].data if "static_axle_load" in r.variables else None
-    for a in range(f.shape[1]):
-        a3.plot(t.data, f[:, a] / 1e3, lw=0.8, label=f"axle {a + 1}")
-        if w is not None:
-            a3.axhline(w[a] / 1e3, lw=0.5, ls=":", color="grey")
+    colours = [a3.plot(t.data, f[:, a] / 1e3, lw=0.8, label=f"axle {a + 1}")[0].get_color() for a in range(f.shape[1])]
+    if w is not None:
+        for a, c in enumerate(colours):
+            a3.axhline(w[a] / 1e3, lw=1.0, ls=":", color=c, label="static axle load (dotted)" if a == 0 else None)
+    if f.min() < 0:
+        a3.axhspan(min(f.min() / 1e3 * 1.05, -1.0), 0.0, color="#b00000", alpha=0.08,
+                   label="tyre pulls (not physical)")
     a3.axhline(0.0, color="k", lw=0.6)
     a3.set_ylabel("tyre contact force [kN]")
-    z = r.variables["vehicle_displacement"]
-    names = str(z.attrs.get("dof_names", "")).split(", ")
-    for d in range(z.data.shape[1]):
-        nm = names[d] if d < len(names) else f"dof {d}"
-        a4.plot(t.data, z.data[:, d] * (1.0 if "pitch" in nm else 1e3), lw=0.8,
-                label=nm + (" [rad]" if "pitch" in nm else " [mm]"))
-    a4.set_ylabel("vehicle coordinates [mm, rad]")
+    if "profile_height" in r.variables:
+        prof = r.variables["profile_height"].data
+        for a in range(prof.shape[1]):
+            a4.plot(t.data, prof[:, a] * 1e3, lw=0.8, label=f"axle {a + 1}")
+        a4.set_ylabel(wrapped("road profile under the axle [mm]", 30))
+    else:
+        a4.set_visible(False)
+    for d, nm in enumerate(names):
+        if d not in pitch:
+            a5.plot(t.data, z.data[:, d] * 1e3, lw=0.8, label=nm)
+    a5.set_ylabel(wrapped("vehicle bounce and axles (upwards from static) [mm]", 30))
+    if pitch:
+        for d in pitch:
+            a6.plot(t.data, z.data[:, d] * 1e3, lw=0.8, label=names[d])
+        a6.set_ylabel(wrapped("vehicle pitch (nose up) [mrad]", 30))
+    else:
+        a6.text(0.5, 0.5, "no pitch coordinate", ha="center", va="center", transform=a6.transAxes, color="grey")
+        a6.set_yticks([])
     for a in axes.ravel():
         a.grid(alpha=0.3)
         legend(a, fontsize=7)
-    for a in (a3, a4):
+    for a in (a5, a6):
         a.set_xlabel(label(t))
+        a.tick_params(labelbottom=True)
     speed = r.attrs.get("speed", "")
-    fig.suptitle(f"{r.attrs.get('vehicle', '')} at {speed} m/s")
-    fig.tight_layout()
+    top = warn(fig, runs, 1.0)
+    fig.suptitle(f"{r.attrs.get('vehicle', '')} at {speed} m/s", y=top - 0.005, va="top", fontsize=11)
+    fig.tight_layout(rect=(0, 0, 1, top))
     return fig
