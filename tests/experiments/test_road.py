@@ -109,7 +109,7 @@ def test_vehicle_passage_without_speed_is_a_physics_check():
 
 
 def test_the_shipped_road_configs_validate():
-    for name in ("road_vbi.yaml", "yang_yau_1997.yaml"):
+    for name in ("road_vbi.yaml", "road_passage.yaml", "yang_yau_1997.yaml"):
         exp = validate(yaml.safe_load((ROOT / "configs" / name).read_text()))
         assert check(exp) == []
 
@@ -329,3 +329,16 @@ def test_a_loss_of_contact_message_says_how_far_the_tyre_force_went_below_zero()
     (msg,) = [m for m in mc.messages if m.startswith("loss of contact")]
     v = mc.coords["speed"].data[np.argmin(ratio.min(axis=1))]
     assert f"lowest tyre force {ratio.min():.3g} times the static axle load, at {v:g} m/s on road 0" in msg
+
+
+def test_the_readme_road_configs_give_physical_results():
+    """configs/road_passage.yaml and (20 of its 500 roads) configs/road_vbi.yaml: no tyre pulls, DAF about 1.1."""
+    r = run_analysis(validate(yaml.safe_load((ROOT / "configs" / "road_passage.yaml").read_text())))
+    assert int(r.variables["contact_losses"].data) == 0 and not any("not physical" in m for m in r.messages)
+    assert r.variables["contact_force"].data.min() > 0.5 * r.variables["static_axle_load"].data.min()
+    assert 1.0 < r.variables["daf"].data[0] < 1.4
+    cfg = yaml.safe_load((ROOT / "configs" / "road_vbi.yaml").read_text())
+    cfg["analysis"]["realisations"] = 20
+    mc = run_analysis(validate(cfg))
+    assert mc.variables["contact_losses"].data.sum() == 0 and not any("not physical" in m for m in mc.messages)
+    assert np.all((mc.variables["daf_mean"].data > 1.0) & (mc.variables["daf_mean"].data < 1.25))
