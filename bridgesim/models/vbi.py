@@ -34,11 +34,11 @@ Classical RK4 (fixed step :math:`h`) on the first-order system :math:`y = (q, \d
 Why: the coupled system is time-varying (the contact points move) and mildly stiff only through the
 highest kept mode; an explicit fourth-order scheme needs no linear solve (a Newmark scheme would
 factorise the coupled matrix at every step), is exactly reproducible, and runs thousands of
-passages as one numba batch.  The mode shapes (and slopes) at every wheel are tabulated at each
-stage time :math:`t_k + \{0, h/2, h\}` from ``BeamModes.shape`` (exact, not interpolated).  The
-approach (vehicle only, deck at rest) uses the largest step :math:`\le` ``approach_dt`` that ends
-exactly when the first axle reaches the deck.  Stability needs :math:`h\,\omega_{max} < 2.78`.
-The order (4) is tested in ``tests/models/test_vbi.py``.
+passages in parallel numba kernels (called over blocks of roads, see :func:`run_batch`).  The mode
+shapes (and slopes) at every wheel are tabulated at each stage time :math:`t_k + \{0, h/2, h\}`
+from ``BeamModes.shape`` (exact, not interpolated).  The approach (vehicle only, deck at rest) uses
+the largest step :math:`\le` ``approach_dt`` that ends exactly when the first axle reaches the deck.
+Stability needs :math:`h\,\omega_{max} < 2.78`.  The order (4) is tested in ``tests/models/test_vbi.py``.
 
 Glossary
 --------
