@@ -139,6 +139,11 @@ def derived_parameters(exp: Experiment) -> dict[str, Parameter]:
     for i, f in enumerate(sysm.vehicle.natural_frequencies()):
         out[f"vehicle_f{i + 1}"] = Parameter(float(f / (2 * math.pi)), "Hz", f"vehicle natural frequency {i + 1} "
                                              "(rigid road)")
+    if exp.load.roughness.kind == "csv":
+        out["profile_csv_spacing"] = Parameter(s.profile.spacing, "m", "sampling interval of the CSV profile "
+                                               "(median row spacing)")
+        out["profile_grid_spacing"] = Parameter(s.grid_spacing(), "m", "spacing of the sampled profile grid "
+                                                "(load.profile_spacing, or the CSV's interval when finer)")
     if hasattr(s.profile, "variance"):
         out["roughness_sigma"] = Parameter(math.sqrt(s.profile.variance), "m",
                                            "ISO 8608 rms profile sigma = sqrt(G_d(n0) n0^2 (1/n_min - 1/n_max))")
@@ -178,14 +183,19 @@ def check(exp: Experiment) -> list[tuple[str, str]]:
     return problems
 
 
+#: largest profile grid of one realisation [points] (a CSV profile is sampled at its own interval)
+_GRID_POINTS = 2_000_000
+
+
 def _profile_problems(exp: Experiment, s) -> list[tuple[str, str]]:
     """Whether the run's profile grid resolves the road (dotted key, message).
 
     An analytic profile (ISO 8608 band, bump, ramp) is sampled with at least 6 grid points on its shortest
     wavelength 1/n_max; an ISO band whose n_max lies above the grid's Nyquist frequency 1/(2 dx) names
-    ``load.roughness.band``.  A CSV profile is what the file holds: the grid must be at least as fine as the
-    file (``load.profile_spacing`` <= its smallest spacing), and the file must cover every wheel position,
-    from the rear axle at the start of the approach to the front axle when the rear one leaves the deck.
+    ``load.roughness.band``.  A CSV profile is what the file holds: the grid is at least as fine as the file
+    (:meth:`~bridgesim.analyses.road.VbiStudy.grid_spacing`), which must then fit in ``_GRID_POINTS`` points,
+    and the file must cover every wheel position, from the rear axle at the start of the approach to the front
+    axle when the rear one leaves the deck.
     """
     from bridgesim.loads.roughness import CsvProfile
 
@@ -193,9 +203,6 @@ def _profile_problems(exp: Experiment, s) -> list[tuple[str, str]]:
     p = s.profile
     if isinstance(p, CsvProfile):
         out = []
-        if dx > p.spacing * (1.0 + 1e-9):
-            out.append(("load.profile_spacing", f"{dx:g} m is coarser than the CSV profile {p.path}, sampled every "
-                        f"{p.spacing:g} m (at its closest rows): set load.profile_spacing to at most {p.spacing:g} m"))
         veh = s.system.vehicle
         need = (-s.approach - veh.length, s.system.length + veh.length)
         have = p.extent
@@ -204,6 +211,11 @@ def _profile_problems(exp: Experiment, s) -> list[tuple[str, str]]:
                         f"over x = {need[0]:g} .. {need[1]:g} m (load.approach {s.approach:g} m before the deck, the "
                         f"{s.system.length:g} m deck and the {veh.length:g} m vehicle): extend the file or shorten "
                         "load.approach"))
+        n = s.grid_points(_v_max(exp))
+        if n > _GRID_POINTS:
+            out.append(("load.roughness.path", f"{p.path} is sampled every {p.spacing:g} m (median row spacing), so "
+                        f"the run's profile grid would hold {n} points, above the limit {_GRID_POINTS}: resample the "
+                        f"file at {(n * s.grid_spacing()) / _GRID_POINTS:.2g} m or more, or shorten load.approach"))
         return out
     n_max = s.max_spatial_frequency()
     if not n_max:

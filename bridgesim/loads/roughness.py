@@ -256,10 +256,12 @@ class CsvProfile:
     rule raises a :class:`~bridgesim.io.tables.TableError` carrying ``key``.  The profile is the not-a-knot
     cubic spline (scipy) through the points, constant at its end values outside them.
 
-    Resolution: the file is what it is.  Its shortest resolvable wavelength is twice its smallest spacing,
-    so its highest spatial frequency is the Nyquist frequency :attr:`n_max` = 1 / (2 dx_min), and a run
-    resolves it when its profile grid is at least as fine as the file (``load.profile_spacing`` <= dx_min,
-    checked by the road experiments); the wheels must stay on the file (:attr:`extent`).
+    Resolution: the file is what it is.  Its sampling interval :attr:`spacing` is the median spacing of its
+    rows (dx_f; robust to an odd pair of close rows), its shortest resolvable wavelength 2 dx_f, so its highest
+    spatial frequency is the Nyquist frequency :attr:`n_max` = 1 / (2 dx_f).  A run samples the spline on a grid
+    at least as fine as the file (``min(load.profile_spacing, dx_f)``, see
+    :meth:`bridgesim.analyses.road.VbiStudy.grid_spacing`), so that every file interval holds a grid node; the
+    wheels must stay on the file (:attr:`extent`; checked by the road experiments).
     """
 
     path: str
@@ -274,12 +276,12 @@ class CsvProfile:
 
     @property
     def spacing(self) -> float:
-        """Smallest spacing of the file's x [m]."""
-        return float(np.min(np.diff(self.x)))
+        """Sampling interval of the file dx_f [m]: the median spacing of its rows."""
+        return float(np.median(np.diff(self.x)))
 
     @property
     def n_max(self) -> float:
-        """Highest spatial frequency the file resolves, 1 / (2 dx_min) [cycles/m]."""
+        """Highest spatial frequency the file resolves, its Nyquist frequency 1 / (2 dx_f) [cycles/m]."""
         return 0.5 / self.spacing
 
     @property

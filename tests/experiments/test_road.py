@@ -215,13 +215,35 @@ def _csv_problem(tmp_path, text, **load):
     ("-20,0\n20,0\n0,0\n40,0\n", "row 3, column 1 (x_m): 0 follows 20"),
     ("-20,0\n40,0\n", "has 2 data row(s)"),
     ("-20,0\n0,-inf\n20,0\n40,0\n", "row 2, column 2 (z_m): -inf is not a finite number"),
-    ("-20,0\n-19.99,0\n20,0\n40,0\n", "0.02 m is coarser than the CSV profile"),
     ("0,0\n1,0\n2,0\n40,0\n", "covers x = 0 .. 40 m but the wheels travel over x = -10 .. 25 m"),
 ])
 def test_each_bad_csv_road_is_refused_with_its_own_message(tmp_path, text, says):
     key, msg = _csv_problem(tmp_path, text)
-    assert key == ("load.profile_spacing" if "coarser" in says else "load.roughness.path")
-    assert says in msg
+    assert key == "load.roughness.path" and says in msg
+
+
+def test_a_csv_road_clustered_too_finely_for_the_grid_limit_is_refused(tmp_path):
+    rows = "-20,0\n" + "".join(f"{i * 1e-5:.5f},0\n" for i in range(150_000)) + "30,0\n"
+    key, msg = _csv_problem(tmp_path, rows)
+    assert key == "load.roughness.path" and "sampled every 1e-05 m (median row spacing)" in msg and "above the limit" in msg
+
+
+def test_a_csv_road_finer_than_the_grid_is_sampled_at_its_own_interval(tmp_path):
+    """A ramp CSV every 10 mm with load.profile_spacing 20 mm: the grid follows the file, as an analytic ramp on a
+    10 mm grid."""
+    from bridgesim.experiments import derived_parameters
+
+    csv = _ramp_csv(tmp_path / "ramp.csv", dx=0.01)
+    exp = validate(_yang_yau({"kind": "csv", "path": str(csv)}))
+    assert exp.load.profile_spacing == 0.02 and check(exp) == []
+    params = derived_parameters(exp)
+    assert params["profile_grid_spacing"].value == pytest.approx(0.01)
+    assert params["profile_csv_spacing"].value == pytest.approx(0.01)
+    ref = _yang_yau(RAMP)
+    ref["load"]["profile_spacing"] = 0.01
+    d = run_analysis(exp).variables["displacement"].data
+    d_ref = run_analysis(validate(ref)).variables["displacement"].data
+    assert np.abs(d - d_ref).max() < 1e-6 * np.abs(d_ref).max()
 
 
 def test_a_million_row_csv_road_is_refused_at_the_row_limit(tmp_path):

@@ -102,7 +102,8 @@ def test_csv_profile_spline_reproduces_a_cubic_on_uneven_rows_and_reports_its_ny
     z, zp = p.sample(x, 2)
     np.testing.assert_allclose(z[1], 1e-3 * (x**3 - 2 * x), rtol=1e-12, atol=1e-15)  # not-a-knot: exact on a cubic
     np.testing.assert_allclose(zp[0], 1e-3 * (3 * x**2 - 2), rtol=1e-12)
-    assert p.spacing == pytest.approx(0.1) and p.n_max == pytest.approx(5.0) and p.extent == (0.0, 3.1)
+    # spacings 0.3, 0.2, 0.7, 0.7, 0.1, 1.1: the sampling interval is their median
+    assert p.spacing == pytest.approx(0.5) and p.n_max == pytest.approx(1.0) and p.extent == (0.0, 3.1)
 
 
 @pytest.mark.parametrize(("text", "says"), [

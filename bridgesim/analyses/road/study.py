@@ -24,7 +24,7 @@ class VbiStudy:
     approach : float
         Approach length [m].
     profile_spacing : float
-        Profile grid spacing [m].
+        Profile grid spacing [m] asked for (see :meth:`grid_spacing`).
     seed : numpy.random.SeedSequence
         Parent of the per-realisation seeds (realisation j: spawn key + (j,)).
     dt, approach_dt : float or None
@@ -46,8 +46,8 @@ class VbiStudy:
         """Highest spatial frequency of the profile [cycles/m].
 
         Highest spatial frequency of the profile [cycles/m]: the ISO band's n_max, 2/length for a bump or
-        ramp, the file's own Nyquist frequency 1/(2 dx_min) for a CSV profile (dx_min its smallest spacing,
-        whatever ``profile_spacing`` the run samples it at), 0 for a smooth road.
+        ramp, the file's own Nyquist frequency 1/(2 dx_f) for a CSV profile (dx_f its sampling interval,
+        whatever ``profile_spacing`` is), 0 for a smooth road.
         """
         p = self.profile
         if isinstance(p, Iso8608):
@@ -57,6 +57,26 @@ class VbiStudy:
         if isinstance(p, CsvProfile):
             return p.n_max
         return 0.0
+
+    def grid_spacing(self) -> float:
+        """Spacing of the sampled profile grid [m].
+
+        ``profile_spacing``, or for a CSV profile the file's sampling interval when that is finer (the file
+        is sampled at least as finely as it was measured).
+        """
+        if isinstance(self.profile, CsvProfile):
+            return min(self.profile_spacing, self.profile.spacing)
+        return self.profile_spacing
+
+    def grid_points(self, v_max: float) -> int:
+        """Number of points of one realisation's profile grid at the fastest speed ``v_max`` [m/s]."""
+        x0, x1 = self._travel(v_max)
+        return int(math.ceil((x1 - x0) / self.grid_spacing())) + 2
+
+    def _travel(self, v_max: float) -> tuple[float, float]:
+        veh = self.system.vehicle
+        # the front axle travels until the last one has left the deck (plus the free vibration)
+        return -self.approach - veh.length - 2.0, self.system.length + veh.length + v_max * self.free_vibration + 2.0
 
     def steps(self, v_max: float) -> tuple[float, float]:
         """(dt, approach_dt) [s]: given, or :func:`step_sizes`."""
@@ -76,11 +96,8 @@ class VbiStudy:
 
     def grid(self, v_max: float, realisations: int, first: int = 0) -> ProfileGrid:
         """Profiles of realisations ``first ..`` over the whole travel [m]."""
-        veh = self.system.vehicle
-        x0 = -self.approach - veh.length - 2.0
-        # the front axle travels until the last one has left the deck (plus the free vibration)
-        x1 = self.system.length + veh.length + v_max * self.free_vibration + 2.0
-        return profile_grid(self.profile, x0, x1, self.profile_spacing, realisations, self.seed, first)
+        x0, x1 = self._travel(v_max)
+        return profile_grid(self.profile, x0, x1, self.grid_spacing(), realisations, self.seed, first)
 
 
 def step_sizes(system: VbiSystem, v_max: float, n_max: float) -> tuple[float, float]:
