@@ -231,6 +231,16 @@ def _profile_problems(exp: Experiment, s) -> list[tuple[str, str]]:
     return []
 
 
+def _provenance(s, res: Result) -> Result:
+    """``res`` with the CSV profile's path and SHA-256 as root attributes (the config names the file only)."""
+    from bridgesim.loads.roughness import CsvProfile
+
+    if not isinstance(s.profile, CsvProfile):
+        return res
+    attrs = {**res.attrs, "roughness_csv": str(s.profile.path), "roughness_csv_sha256": s.profile.sha256}
+    return Result(res.coords, res.variables, attrs, res.messages)
+
+
 def _point(exp: Experiment, s) -> float:
     spans = exp.model.spans
     return float(exp.analysis.point if exp.analysis.point is not None else spans[0] / 2)
@@ -246,7 +256,7 @@ def vehicle_passage(exp: Experiment, progress: Progress) -> Result:
     progress(0, 1, "passage")
     res = run(s, float(exp.load.speed), points, a.realisation)
     progress(1, 1, "passage")
-    return res
+    return _provenance(s, res)
 
 
 def vbi_monte_carlo(exp: Experiment, progress: Progress) -> Result:
@@ -264,4 +274,4 @@ def vbi_monte_carlo(exp: Experiment, progress: Progress) -> Result:
     res = run(s, a.speeds.values(), a.realisations, _point(exp, s), progress)
     if msgs:
         res = Result(res.coords, res.variables, res.attrs, res.messages + tuple(msgs))
-    return res
+    return _provenance(s, res)

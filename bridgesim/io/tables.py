@@ -26,6 +26,7 @@ Rows are counted as lines of the file (1-based, comments and the header included
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import math
 import re
@@ -147,11 +148,14 @@ class Table:
         Keyed by column name, in the file's order.
     rows : ndarray of int, shape (n_rows,)
         The file line of each data row (1-based).
+    sha256 : str
+        SHA-256 of the file's bytes (provenance: the run's config names the file, not its content).
     """
 
     path: str
     columns: dict[str, NDArray[np.float64]] = field(default_factory=dict)
     rows: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    sha256: str = ""
 
     def __getitem__(self, name: str) -> NDArray[np.float64]:
         """The values of column ``name``."""
@@ -277,4 +281,4 @@ def read_table(path: str | Path, spec: TableSpec, key: str) -> Table:
         raise fail(f"has {what}; a {spec.what} needs at least {spec.min_rows} rows of {expect}")
     arr = np.asarray(data, dtype=float).reshape(len(data), len(cols))
     return Table(str(p), {c.name: np.ascontiguousarray(arr[:, j]) for j, c in enumerate(cols)},
-                 np.asarray(lines, dtype=np.int64))
+                 np.asarray(lines, dtype=np.int64), hashlib.sha256(raw).hexdigest())

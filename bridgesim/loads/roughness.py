@@ -268,11 +268,13 @@ class CsvProfile:
     key: str = "load.roughness.path"
     x: NDArray[np.float64] = field(init=False, repr=False, compare=False)
     z: NDArray[np.float64] = field(init=False, repr=False, compare=False)
+    sha256: str = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         t = read_table(self.path, PROFILE_CSV, self.key)
         object.__setattr__(self, "x", t["x"])
         object.__setattr__(self, "z", t["z"])
+        object.__setattr__(self, "sha256", t.sha256)
 
     @property
     def spacing(self) -> float:

@@ -181,6 +181,10 @@ def test_a_csv_road_runs_end_to_end_and_gives_the_deck_response_of_the_same_ramp
     assert np.abs(d_ref - flat.variables["displacement"].data).max() > 0.3 * peak  # the ramp matters
     f, f_ref = stored.variables["contact_force"].data, ref.variables["contact_force"].data
     assert np.abs(f - f_ref).max() < 1e-4 * np.abs(f_ref).max()
+    import hashlib
+
+    assert stored.attrs["roughness_csv"] == str(csv)
+    assert stored.attrs["roughness_csv_sha256"] == hashlib.sha256(csv.read_bytes()).hexdigest()
 
 
 def test_a_csv_road_vbi_monte_carlo_runs_end_to_end_and_matches_the_ramp(tmp_path):
