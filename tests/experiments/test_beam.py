@@ -231,7 +231,7 @@ def test_a_csv_train_with_a_nan_load_is_refused_naming_load_csv(tmp_path):
     p = tmp_path / "t.csv"
     p.write_text("x_m,P_N\n0,170000\n3,nan\n")
     (problem,) = check(_exp({"kind": "speed_sweep", "line_speed": 80.0}, load={"kind": "train", "csv": str(p)}))
-    assert problem[0] == "load.csv" and "axle 2 of 2" in problem[1]
+    assert problem[0] == "load.csv" and "row 3, column 2 (P_N): nan is not a finite number" in problem[1]
 
 
 def test_a_point_on_a_support_says_phi_dyn_is_undefined_not_a_silent_nan():

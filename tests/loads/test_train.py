@@ -72,10 +72,10 @@ def test_custom_train_refuses_uplift_zero_and_non_finite_loads(axles, match):
 
 
 def test_csv_train_with_a_nan_or_negative_load_is_refused_naming_the_file(tmp_path):
-    for i, bad in enumerate(["nan", "-170000"]):
+    for i, (bad, why) in enumerate([("nan", "not a finite number"), ("-170000", "")]):
         p = tmp_path / f"t{i}.csv"
         p.write_text(f"x_m,P_N\n0,170000\n3,{bad}\n")
-        with pytest.raises(ValueError, match=rf"t{i}\.csv: axle 2 of 2"):
+        with pytest.raises(ValueError, match=rf"t{i}\.csv, row 3, column 2 \(P_N\).*{why}"):
             read_csv(p, "real")
 
 
