@@ -8,7 +8,8 @@ from __future__ import annotations
 
 import re
 import typing
-from typing import Annotated, Any
+from pathlib import Path
+from typing import Annotated, Any, ClassVar
 
 from pydantic import ConfigDict, Field, field_validator, model_validator
 
@@ -17,7 +18,7 @@ from bridgesim.config import analyses as A
 from bridgesim.config import loads as L
 from bridgesim.config import models as M
 from bridgesim.config import solvers as S
-from bridgesim.config.base import Section
+from bridgesim.config.base import KeyedValueError, Section
 
 # each union is declared once, beside its sections (ModelConfig in config/models.py, ...)
 ModelSection = Annotated[M.ModelConfig, Field(discriminator="kind")]
@@ -88,6 +89,13 @@ class Experiment(Section):
         "of the run hash), one that integrates defaults to the first solver its row accepts")
     output: Output = Field(default_factory=Output)
     sweep: Sweep | None = None
+    inputs: dict[str, str] | None = Field(
+        None, description="SHA-256 of each input file, by the config key that names it (load.csv, "
+        "load.roughness.path); filled in at validation, so that the run hash follows the file's content and a "
+        "stored config refuses a file that has changed since; leave it out of a config you write")
+
+    #: config keys that name an input file whose content the run depends on
+    INPUT_FILE_KEYS: ClassVar[tuple[str, ...]] = ("load.csv", "load.roughness.path")
 
     @field_validator("seed_spawn_key")
     @classmethod
@@ -120,6 +128,28 @@ class Experiment(Section):
         return {**data, "solver": {"kind": r.solvers[0], **solver}}
 
     @model_validator(mode="after")
+    def _input_digests(self) -> "Experiment":
+        """Record the SHA-256 of every input file; a stored digest that no longer matches its file is refused."""
+        found = {}
+        for key in self.INPUT_FILE_KEYS:
+            node: Any = self
+            for part in key.split("."):
+                node = getattr(node, part, None)
+            if isinstance(node, str) and Path(node).is_file():
+                found[key] = _file_sha256(Path(node))
+        for key, digest in (self.inputs or {}).items():
+            if key not in self.INPUT_FILE_KEYS:
+                raise KeyedValueError("inputs", f"{key!r} names no input file: the input files are "
+                                      f"{', '.join(self.INPUT_FILE_KEYS)} (leave inputs out of a config you write)")
+            if key in found and found[key] != digest:
+                raise KeyedValueError("inputs", f"the file named by {key} has changed since this config was "
+                                      f"stored (SHA-256 {found[key][:12]}... instead of {digest[:12]}...): remove "
+                                      "the inputs section to run on the file as it is now")
+        # assigning through __dict__: validate_assignment would re-enter this validator
+        self.__dict__["inputs"] = found or None
+        return self
+
+    @model_validator(mode="after")
     def _resolve_solver(self) -> "Experiment":
         """Drop the solver section of an analysis that integrates nothing; default it for one that integrates."""
         try:
@@ -132,6 +162,16 @@ class Experiment(Section):
         elif self.solver is None:
             self.__dict__["solver"] = _SOLVER_CLASSES[r.solvers[0]]()
         return self
+
+
+def _file_sha256(path: Path) -> str:
+    import hashlib
+
+    h = hashlib.sha256()
+    with path.open("rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
 
 
 def compatibility_problems(exp: Experiment) -> list[tuple[str, str]]:
