@@ -135,7 +135,7 @@ ROWS: tuple[Row, ...] = (
     Row("beam", "vehicle_passage", _RD + "vehicle_passage", (), ("vehicle",), "vehicle_passage",
         "coupled vehicle-bridge passage over a road profile: deck, vehicle and tyre-force histories"),
     Row("beam", "vbi_monte_carlo", _RD + "vbi_monte_carlo", (), ("vehicle",), "daf_statistics",
-        "DAF, contact-force and ride statistics over speeds x ISO 8608 road realisations (one numba batch)"),
+        "DAF, contact-force and ride statistics over speeds x road realisations (numba, in blocks that serve interrupts)"),
 )
 
 
