@@ -69,20 +69,31 @@ def test_every_thesis_config_has_a_golden_case() -> None:
     assert not missing, f"record them: python tests/golden/record.py {' '.join(missing)}"
 
 
-def test_default_subset_covers_every_model_analysis_pair() -> None:
+def _pair(case) -> tuple[str, str]:
+    """(model.kind, analysis.kind) of a case; its overrides may replace the analysis section."""
     import yaml
 
-    def pair(case):
-        data = yaml.safe_load((golden.ROOT / case["config"]).read_text())
-        for item in case["set"]:  # overrides may replace the analysis section
-            key, _, value = item.partition("=")
-            if key == "analysis" and isinstance(yaml.safe_load(value), dict):
-                data["analysis"] = yaml.safe_load(value)
-        return data["model"]["kind"], data["analysis"]["kind"]
+    data = yaml.safe_load((golden.ROOT / case["config"]).read_text())
+    for item in case["set"]:
+        key, _, value = item.partition("=")
+        if key == "analysis" and isinstance(yaml.safe_load(value), dict):
+            data["analysis"] = yaml.safe_load(value)
+    return data["model"]["kind"], data["analysis"]["kind"]
 
-    every = {pair(c) for c in CASES.values()}
-    default = {pair(c) for c in CASES.values() if c["default"]}
+
+def test_default_subset_covers_every_model_analysis_pair() -> None:
+    every = {_pair(c) for c in CASES.values()}
+    default = {_pair(c) for c in CASES.values() if c["default"]}
     assert every == default, f"mark a case default: true for {sorted(every - default)}"
+
+
+def test_every_registry_row_has_a_golden_case() -> None:
+    """Issue 19: a (model, analysis) row without a golden case can change its results unseen."""
+    from bridgesim import registry
+
+    covered = {_pair(c) for c in CASES.values()}
+    missing = sorted({(r.model, r.analysis) for r in registry.ROWS} - covered)
+    assert not missing, f"add a case to tests/golden/cases.yaml for: {missing}"
 
 
 def test_comparison_catches_a_changed_value_nan_and_flag() -> None:

@@ -325,3 +325,19 @@ cases:
   extra_bearings_escape:
     config: configs/bearings.yaml
     set: [solver.t_end=100, solver.transient=50]
+  extra_beam_speed_sweep:
+    config: configs/railway_hslm.yaml
+    set: ["load.trains=[HSLM-A1, HSLM-A5]", analysis.line_speed=null, "analysis.speeds={start: 60.0, stop: 90.0, num: 4}", model.modes=3]
+    default: true
+  extra_beam_train_passage:
+    config: configs/railway_hslm.yaml
+    set: ["load.trains=[HSLM-A1]", load.speed=80.0, "analysis={kind: train_passage, points: [10.0, 5.0]}", model.modes=3]
+    default: true
+  extra_beam_vehicle_passage:
+    config: configs/road_passage.yaml
+    set: [model.modes=4, load.approach=10.0]
+    default: true
+  extra_beam_vbi_monte_carlo:
+    config: configs/road_vbi.yaml
+    set: [model.modes=4, load.approach=10.0, "analysis.speeds={start: 20.0, stop: 30.0, num: 2}", analysis.realisations=8]
+    default: true
