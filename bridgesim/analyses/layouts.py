@@ -638,7 +638,8 @@ def envelope(r: Any, *, limit: float, track: str, governing: Mapping[str, Any], 
     ``annex_c_phi_prime``, ``annex_c_phi_double_prime``, ``annex_c_dynamic_factor`` over speed;
     scalars ``acceleration_limit``, ``peak_acceleration``, ``acceleration_margin``, ``Phi_2``, ``Phi_3``;
     ``natural_frequency`` over mode.
-    The governing train, speed and margin are root attributes; so are the EN 1991-2 6.4.4 verdict
+    The governing train, speed and margin are root attributes; so are ``train_source`` (the published table,
+    file or inline list each train comes from), the EN 1991-2 6.4.4 verdict
     (``dynamic_analysis_verdict``: ``required``, ``not assessed`` or ``not required``, with
     ``dynamic_analysis_reason``; ``dynamic_analysis_required`` is 1, -1 or 0 for the same), the ``spans`` [m]
     and the ``line_speed`` V [m/s] the checks used (``line_speed_source``: ``given`` or ``top speed / 1.2``).
@@ -690,6 +691,8 @@ def envelope(r: Any, *, limit: float, track: str, governing: Mapping[str, Any], 
              "governing_train": str(governing["train"]), "governing_speed": float(governing["speed"]),
              "governing_point": float(governing["point"]), "governing_acceleration": float(governing["acceleration"]),
              "governing_margin": float(governing["margin"])}
+    if trains:  # where each train comes from: a standard's table, a CSV file, an inline list
+        attrs["train_source"] = "; ".join(dict.fromkeys(str(t.source) for t in trains if t.source))
     if spans:
         attrs["spans"] = np.asarray(spans, dtype=float)
     if line_speed is not None:
@@ -704,7 +707,7 @@ def passage(r: Any, *, train: Any, speed: float, dt: float, modes: Any, messages
 
     With ``limit``, also the scalars ``acceleration_limit``, ``peak_acceleration`` (its time and point as
     attributes) and ``acceleration_margin`` [m s-2]; with a :class:`~bridgesim.loads.train.Train` for
-    ``train``, the scalars ``train_length`` [m] and ``axle_count`` [1].
+    ``train``, the scalars ``train_length`` [m] and ``axle_count`` [1] and the root attribute ``train_source``.
 
     Parameters
     ----------
@@ -736,6 +739,8 @@ def passage(r: Any, *, train: Any, speed: float, dt: float, modes: Any, messages
              "method": "exact modal integration between axle events (bridgesim.models.beam_passage)"}
     if track:
         attrs["track"] = track
+    if not isinstance(train, str) and train.source:
+        attrs["train_source"] = str(train.source)
     return _result(coords, variables, None, None, attrs, messages)
 
 

@@ -90,13 +90,13 @@ class HalfCarVehicle(Section):
 
 
 class Truck2Axle(Section):
-    """Preset two-axle truck (issue 12 parameters; see bridgesim.loads.vehicles.truck_2axle)."""
+    """Preset two-axle truck: VBI-2D's E01_Example.m Vehicle_2 (Cantero; see bridgesim.loads.vehicles.truck_2axle)."""
 
     kind: Literal["truck_2axle"] = "truck_2axle"
 
 
 class Truck5Axle(Section):
-    """Preset five-axle articulated truck (issue 12 parameters; geometry in bridgesim.loads.vehicles)."""
+    """Preset five-axle articulated truck: VBI-2D's E01_Example.m Vehicle_2A3 masses and springs (Cantero), our geometry."""
 
     kind: Literal["truck_5axle"] = "truck_5axle"
 

@@ -47,8 +47,6 @@ __all__ = [
     "truck_2axle",
     "truck_5axle",
     "convoy",
-    "TRUCK_2AXLE",
-    "TRUCK_5AXLE",
 ]
 
 #: standard acceleration of gravity [m s-2] (CGPM 1901)
@@ -323,15 +321,16 @@ def half_car(body_mass: float, pitch_inertia: float, axles: list[tuple[float, fl
 
 
 def truck_2axle() -> Vehicle:
-    """Two-axle truck preset (issue 12 parameters).
+    """Two-axle truck preset: the ``Vehicle_2`` of VBI-2D's ``E01_Example.m`` (Cantero).
 
-    Two-axle truck (issue 12; VBI-2D two-axle vehicle): body 10 500 kg, pitch 50 000 kg m2,
-    axles at +-2.5 m from the centre of mass, each with suspension 6e6 N/m and 1e4 N s/m,
-    axle mass 900 kg, tyre 1.75e6 N/m (undamped tyre).
+    Body 10 500 kg, pitch 50 000 kg m2, axles at +-2.5 m from the centre of mass, each with suspension
+    6e6 N/m and 1e4 N s/m, axle mass 900 kg, tyre 1.75e6 N/m (undamped tyre), as in that example
+    (D. Cantero, VBI-2D, github.com/DanielCanteroNTNU/VBI-2D; "VBI-2D - Road vehicle-bridge interaction
+    simulation tool and verification framework for Matlab", SoftwareX, 2024).
     """
     axle = (6.0e6, 1.0e4, 900.0, 1.75e6, 0.0)
     return half_car(10_500.0, 50_000.0, [(2.5, *axle), (-2.5, *axle)], name="truck_2axle",
-                    reference="bridgesim issue 12 (two-axle truck of the VBI-2D family of models, Cantero et al.)")
+                    reference="VBI-2D E01_Example.m, Vehicle_2 (D. Cantero, SoftwareX 2024)")
 
 
 #: geometry of truck_5axle [m behind the front axle]: our choice, documented in README "Road bridges"
@@ -346,12 +345,14 @@ TRUCK_5AXLE_GEOMETRY = {
 def truck_5axle() -> Vehicle:
     """Five-axle articulated truck: two-axle tractor (axles 1-2) and semitrailer on a tridem (axles 3-5).
 
-    Parameters from issue 12: tractor 3100 kg, 5000 kg m2; semitrailer 20 000 kg, 120 000 kg m2;
-    suspension [6, 6, 10, 10, 10]e6 N/m and [1, 1, 2, 2, 2]e4 N s/m; axle masses
-    [750, 750, 1100, 1100, 1100] kg; tyres [1.75, 1.75, 3.5, 3.5, 3.5]e6 N/m (undamped).
-    Geometry (ours, :data:`TRUCK_5AXLE_GEOMETRY`): axles at 0, 3.6, 10.6, 11.9, 13.2 m behind the
-    steer axle (tridem spacing 1.3 m); tractor centre of mass at 1.8 m; fifth wheel (a hinge: vertical
-    force, no moment) at 3.3 m, 0.3 m ahead of the drive axle; semitrailer centre of mass at 8.5 m.
+    Masses and springs of the ``Vehicle_2A3`` of VBI-2D's ``E01_Example.m`` (Cantero; see
+    :func:`truck_2axle`): tractor 3100 kg, 5000 kg m2; semitrailer 20 000 kg, 120 000 kg m2; suspension
+    [6, 6, 10, 10, 10]e6 N/m and [1, 1, 2, 2, 2]e4 N s/m; axle masses [750, 750, 1100, 1100, 1100] kg;
+    tyres [1.75, 1.75, 3.5, 3.5, 3.5]e6 N/m (undamped).  The example's geometry (its ``dj``, ``ai`` and
+    ``bi`` distances) is not reproduced.  Geometry (ours, :data:`TRUCK_5AXLE_GEOMETRY`): axles at 0, 3.6,
+    10.6, 11.9, 13.2 m behind the steer axle (tridem spacing 1.3 m); tractor centre of mass at 1.8 m; fifth
+    wheel (a hinge: vertical force, no moment) at 3.3 m, 0.3 m ahead of the drive axle; semitrailer centre of
+    mass at 8.5 m.
     Coordinates: tractor bounce and pitch, semitrailer pitch (its bounce is fixed by the hinge), axles 1-5.
     """
     geo = TRUCK_5AXLE_GEOMETRY
@@ -362,12 +363,8 @@ def truck_5axle() -> Vehicle:
     bodies = [Body(3100.0, 5000.0, geo["tractor_centre_of_mass"]), Body(20_000.0, 120_000.0, geo["trailer_centre_of_mass"])]
     axles = [Axle(0 if i < 2 else 1, geo["axles"][i], ks[i], cs[i], ma[i], kt[i]) for i in range(5)]
     return rigid_body_vehicle("truck_5axle", bodies, axles, [(0, 1, geo["fifth_wheel"])],
-                              reference="bridgesim issue 12 (five-axle articulated truck of the VBI-2D family); "
-                              "geometry: bridgesim TRUCK_5AXLE_GEOMETRY")
-
-
-TRUCK_2AXLE = truck_2axle
-TRUCK_5AXLE = truck_5axle
+                              reference="VBI-2D E01_Example.m, Vehicle_2A3 masses and springs (D. Cantero, SoftwareX "
+                              "2024); geometry: bridgesim TRUCK_5AXLE_GEOMETRY")
 
 
 def convoy(vehicles: list[Vehicle], spacings: list[float]) -> Vehicle:
