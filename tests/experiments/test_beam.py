@@ -334,3 +334,10 @@ def test_a_bad_train_csv_exits_2_naming_load_csv_and_leaves_no_run(tmp_path, row
     assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "runs").exists() or not any((tmp_path / "runs").rglob("*"))
     assert time.perf_counter() - t0 < 10.0
+
+
+def test_the_train_source_reaches_the_run_attributes():
+    """Presets cite their published source (issue 19): HSLM-A is EN 1991-2 Annex E, Table E.1."""
+    exp = _exp({"kind": "speed_sweep", "speeds": {"start": 60.0, "stop": 61.0, "num": 2}},
+               load={"kind": "train", "trains": ["HSLM-A1"]})
+    assert run_analysis(exp).attrs["train_source"] == "EN 1991-2 Annex E, Table E.1 (HSLM-A)"
