@@ -595,8 +595,8 @@ def _run_dask(todo: list[Point], out_root: str, force: bool, argv: list[str], wo
 
 def combine(points: list[Point], grid: dict[str, list[Any]], records: dict[int, dict[str, Any]], directory: Path) -> None:
     """Write ``sweep.h5``: each run variable stacked over the swept dimensions (NaN where a point failed)."""
-    from bridgesim.analyses.result import Result, Variable, coord
     from bridgesim.io.hdf5 import read_result, write_result
+    from bridgesim.result import Result, Variable, coord
 
     keys = list(grid)
     shape = tuple(len(grid[k]) for k in keys)

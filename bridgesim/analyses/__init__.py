@@ -1,1 +1,1 @@
-"""Algorithms: each analysis returns a typed :class:`bridgesim.analyses.result.Result`."""
+"""Algorithms: each analysis returns a typed :class:`bridgesim.result.Result`."""

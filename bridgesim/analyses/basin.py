@@ -18,7 +18,7 @@ import numpy as np
 
 from bridgesim.analyses import basin_metrics
 from bridgesim.analyses.layouts import BOUNDED, ESCAPED_NEGATIVE, ESCAPED_POSITIVE
-from bridgesim.analyses.result import Variable
+from bridgesim.result import Variable
 
 __all__ = ["MAX_BOUNDED_ATTRACTORS", "UNCERTAINTY_ALL_CELLS", "UNCERTAINTY_SHARE", "grid", "classify", "features", "Stage",
            "integrate_staged", "uncertainty_cells", "uncertain_fraction_sampled", "uncertain_fraction_stderr",

@@ -36,7 +36,7 @@ envelope          ``max_displacement``, ``max_acceleration`` over (``train``, ``
                   quantities (railway speed sweep); ``train`` is an integer coordinate with a ``names`` attribute.
 passage           ``displacement``, ``acceleration`` over (``time``, ``point``) (railway train passage).
 
-Each builder returns a :class:`~bridgesim.analyses.result.Result`; model-specific
+Each builder returns a :class:`~bridgesim.result.Result`; model-specific
 extras are passed through ``extra_coords`` / ``extra_variables``.
 """
 
@@ -48,7 +48,7 @@ from typing import Any
 
 import numpy as np
 
-from bridgesim.analyses.result import Result, Variable, coord, escape_flags, stability_flags
+from bridgesim.result import Result, Variable, coord, escape_flags, stability_flags
 
 __all__ = [
     "Field",
@@ -217,7 +217,7 @@ def time_history(time: Variable, displacement: Field, velocity: Field, *, steady
     steady_amplitude : float
         (max - min)/2 of the displacement after the transient (NaN if none is left).
     escaped : bool or None
-        Whether the path escaped (stored with :func:`~bridgesim.analyses.result.escape_flags`); None: not stored.
+        Whether the path escaped (stored with :func:`~bridgesim.result.escape_flags`); None: not stored.
     series : mapping of Field, optional
         Further series over ``time`` (e.g. a fractional derivative).
 

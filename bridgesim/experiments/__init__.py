@@ -21,8 +21,8 @@ from types import ModuleType
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from bridgesim.analyses.result import Result
     from bridgesim.config import Experiment
+    from bridgesim.result import Result
 
 #: progress callback: (done, total, description)
 Progress = Callable[[int, int, str], None]

@@ -15,8 +15,8 @@ import numpy as np
 from bridgesim.experiments import ExperimentError, Parameter, Progress
 
 if TYPE_CHECKING:
-    from bridgesim.analyses.result import Result
     from bridgesim.config import Experiment
+    from bridgesim.result import Result
 
 
 @functools.lru_cache(maxsize=8)

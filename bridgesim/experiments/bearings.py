@@ -20,12 +20,12 @@ from bridgesim.analyses.bearings import averaging, pdf
 from bridgesim.analyses.bearings import simulation as sim
 from bridgesim.analyses.fractional import FractionalSettings
 from bridgesim.analyses.layouts import Field
-from bridgesim.analyses.result import Result, Variable, coord
 from bridgesim.config import Experiment
 from bridgesim.experiments import ExperimentError, Parameter, Progress
 from bridgesim.loads.wind import BoundedNoise
 from bridgesim.models import bearings as model
 from bridgesim.models.bearings import BearingsSystem
+from bridgesim.result import Result, Variable, coord
 
 __all__ = ["resolve", "derived_parameters", "check", "frequency_response", "stationary_pdf", "joint_pdf", "time_history"]
 

@@ -20,11 +20,11 @@ from bridgesim.analyses.cable_stayed import melnikov as mel
 from bridgesim.analyses.cable_stayed import potential as pot
 from bridgesim.analyses.cable_stayed import simulation as sim
 from bridgesim.analyses.integration import Integration
-from bridgesim.analyses.result import Result, Variable, coord
 from bridgesim.config import Experiment
 from bridgesim.experiments import ExperimentError, Parameter, Progress
 from bridgesim.models import cable_stayed as model
 from bridgesim.models.cable_stayed import CableStayedSystem
+from bridgesim.result import Result, Variable, coord
 
 if TYPE_CHECKING:
     from bridgesim.config.base import Range

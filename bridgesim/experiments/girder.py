@@ -16,11 +16,11 @@ from bridgesim.analyses import escape, layouts
 from bridgesim.analyses.girder import averaging
 from bridgesim.analyses.girder import simulation as sim
 from bridgesim.analyses.integration import Integration
-from bridgesim.analyses.result import Result, Variable, coord
 from bridgesim.config import Experiment
 from bridgesim.experiments import ExperimentError, Parameter, Progress
 from bridgesim.models import girder as model
 from bridgesim.models.girder import GirderSystem
+from bridgesim.result import Result, Variable, coord
 
 
 def resolve(exp: Experiment) -> GirderSystem:

@@ -17,11 +17,11 @@ from bridgesim.analyses.layouts import Field
 from bridgesim.analyses.pasternak import averaging as av
 from bridgesim.analyses.pasternak import melnikov as mel
 from bridgesim.analyses.pasternak import simulation as sim
-from bridgesim.analyses.result import Result, Variable, coord
 from bridgesim.config import Experiment
 from bridgesim.experiments import ExperimentError, Parameter, Progress
 from bridgesim.models import pasternak as model
 from bridgesim.models.pasternak import PasternakSystem
+from bridgesim.result import Result, Variable, coord
 
 __all__ = ["resolve", "derived_parameters", "check", "time_history", "frequency_response", "force_response", "melnikov", "basin"]
 

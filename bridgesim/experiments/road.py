@@ -17,9 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
-from bridgesim.analyses.result import Result
 from bridgesim.config import Experiment
 from bridgesim.experiments import ExperimentError, Parameter, Progress
+from bridgesim.result import Result
 
 _RK4_LIMIT = 2.0 * math.sqrt(2.0)
 

@@ -26,12 +26,12 @@ import math
 import numpy as np
 
 from bridgesim.analyses import layouts
-from bridgesim.analyses.result import Result, Variable, coord
 from bridgesim.analyses.slab import resolution
 from bridgesim.config import Experiment
 from bridgesim.experiments import ExperimentError, Parameter, Progress
 from bridgesim.loads.poisson_traffic import ConstantWeights, LognormalWeights, TrafficLane
 from bridgesim.models.slab import PlatePhysical, SlabPlate, SlabSystem, bending_rigidity, plate_from_physical
+from bridgesim.result import Result, Variable, coord
 
 
 def _plate(exp: Experiment) -> tuple[SlabPlate, float | None]:

@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from bridgesim.analyses.result import Result, Variable
+from bridgesim.result import Result, Variable
 
 
 def _attr(value: Any) -> Any:

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from bridgesim.analyses import layouts
-from bridgesim.analyses.result import coord
 from bridgesim.io.hdf5 import read_result, write_result
+from bridgesim.result import coord
 
 
 def test_basin_labels_mean_the_same_for_every_model():

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from bridgesim.analyses.result import Result, Variable, coord
 from bridgesim.io.hdf5 import read_result, write_result
+from bridgesim.result import Result, Variable, coord
 
 
 def _result() -> Result:

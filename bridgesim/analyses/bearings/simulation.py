@@ -23,7 +23,7 @@ from bridgesim.analyses.fractional import FractionalSettings
 from bridgesim.models import bearings as model
 
 if TYPE_CHECKING:
-    from bridgesim.analyses.result import Variable
+    from bridgesim.result import Variable
 
 __all__ = ["Simulation", "simulate", "steady_amplitudes", "slow_variables", "stationary_cdf", "kolmogorov_distance",
            "grid_edges", "node_cells", "phase_histogram"]
@@ -135,7 +135,7 @@ def node_cells(name: str, nodes: np.ndarray, units: str, long_name: str) -> tupl
     Returns the ``name`` coordinate (``bounds = "<name>_bounds"``) and ``<name>_bounds``, shape (n, 2) over
     (``name``, ``nv``): the cells the simulated histogram counts in (CF 7.1, as the ``binned_pdf`` layout).
     """
-    from bridgesim.analyses.result import Variable, coord
+    from bridgesim.result import Variable, coord
 
     e = grid_edges(nodes)
     return (coord(name, nodes, units, long_name, bounds=f"{name}_bounds"),

@@ -37,8 +37,8 @@ import numpy as np
 from bridgesim.analyses.cable_stayed.potential import heteroclinic_orbit
 
 if TYPE_CHECKING:
-    from bridgesim.analyses.result import Result
     from bridgesim.models.cable_stayed import CableStayedSystem
+    from bridgesim.result import Result
 
 __all__ = [
     "threshold_map",
@@ -320,7 +320,7 @@ def threshold_map(Omega: np.ndarray, gamma: np.ndarray, alpha: float, beta: floa
     Result
         ``threshold``, ``threshold_alternative`` over (alpha,) Omega, gamma; ``threshold_deterministic``.
     """
-    from bridgesim.analyses.result import Result, Variable, coord
+    from bridgesim.result import Result, Variable, coord
 
     Om, g = np.asarray(Omega, float), np.asarray(gamma, float)
     coords = {"Omega": coord("Omega", Om, "1", "mean driving frequency Omega"),
@@ -372,7 +372,7 @@ def threshold_context(s: "CableStayedSystem", noisy: bool) -> "tuple[dict, dict,
     """
     import math
 
-    from bridgesim.analyses.result import Variable, coord
+    from bridgesim.result import Variable, coord
 
     lam, Gamma, Omega, gamma, alpha, beta = s.lam, s.Gamma, s.Omega, s.gamma, s.alpha, s.beta
     g = np.linspace(0.0, max(3.0, 1.25 * gamma), 61)

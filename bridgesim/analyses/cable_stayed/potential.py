@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 if TYPE_CHECKING:
-    from bridgesim.analyses.result import Result
+    from bridgesim.result import Result
 
 __all__ = [
     "portrait",
@@ -213,7 +213,7 @@ def portrait(theta: np.ndarray, alpha: float, beta: float, orbit_time: np.ndarra
     Result
         Dimensionless variables (Fig. 12); the phase portrait grid spans 1.6 times the separatrix velocity.
     """
-    from bridgesim.analyses.result import Result, Variable, coord
+    from bridgesim.result import Result, Variable, coord
 
     th = np.asarray(theta, float)
     coords = {"theta": coord("theta", th, "1", "displacement theta")}

@@ -18,8 +18,8 @@ from bridgesim.analyses import layouts
 from bridgesim.analyses.cable_stayed import melnikov as mel
 from bridgesim.analyses.cable_stayed import potential as pot
 from bridgesim.analyses.integration import Integration
-from bridgesim.analyses.result import Result, Variable, coord
 from bridgesim.models import cable_stayed as model
+from bridgesim.result import Result, Variable, coord
 
 __all__ = ["Integration", "integrate", "integrate_basin", "basin_map"]
 

@@ -15,8 +15,8 @@ import numpy as np
 
 from bridgesim.analyses import layouts
 from bridgesim.analyses.integration import Integration
-from bridgesim.analyses.result import Result, Variable, coord
 from bridgesim.models import girder as model
+from bridgesim.result import Result, Variable, coord
 
 __all__ = ["integrate", "steady_amplitudes", "noise_step_message", "monte_carlo", "amplitude_histogram",
            "frequency_sweep", "coordinate"]

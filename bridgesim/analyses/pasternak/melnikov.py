@@ -36,8 +36,8 @@ from scipy import integrate, special
 from bridgesim.models.pasternak import Coefficients, forcing_sums, load_factor
 
 if TYPE_CHECKING:
-    from bridgesim.analyses.result import Result
     from bridgesim.models.pasternak import PasternakSystem
+    from bridgesim.result import Result
 
 __all__ = [
     "Terminal",
@@ -341,7 +341,7 @@ def threshold(
     Result
         ``P0cr`` (Omega, alpha[, eta]), ``I_alpha`` (alpha), ``lam`` (alpha[, eta]).
     """
-    from bridgesim.analyses.result import Result, Variable, coord
+    from bridgesim.result import Result, Variable, coord
 
     Om, al = np.asarray(Omega, dtype=float), np.asarray(alphas, dtype=float)
     lam = s.lam_at(al)[:, None] if etas is None else s.lam_at(al[:, None], np.asarray(etas, dtype=float)[None, :])

@@ -23,7 +23,7 @@ from bridgesim.analyses.pasternak import averaging as av
 from bridgesim.models import pasternak as model
 
 if TYPE_CHECKING:
-    from bridgesim.analyses.result import Variable
+    from bridgesim.result import Variable
 
 __all__ = ["FractionalSettings", "Paths", "integrate", "steady_amplitude", "upper_start", "basin_map",
            "Sweep", "sweep", "force_folds", "folds_result", "start_coord", "two_starts"]
@@ -263,7 +263,7 @@ def folds_result(s: model.PasternakSystem, sw: Sweep, family: str | None) -> tup
     Returns the variables (``P01``, ``P02`` over the family dimension, scalars without family), the
     root attributes (the scalar folds without family) and the messages (no fold: single-valued curve).
     """
-    from bridgesim.analyses.result import Variable
+    from bridgesim.result import Variable
 
     fl = force_folds(s, sw)
     fdims = () if family is None else (family,)
@@ -279,7 +279,7 @@ def folds_result(s: model.PasternakSystem, sw: Sweep, family: str | None) -> tup
 
 def start_coord() -> "Variable":
     """The ``start`` coordinate of :func:`two_starts`: 0 rest, 1 largest stable averaged branch (CF flags)."""
-    from bridgesim.analyses.result import coord
+    from bridgesim.result import coord
 
     return coord("start", np.arange(2, dtype=np.int8), "1", "initial state (0: rest, 1: largest stable averaged branch)",
                  flag_values=np.array([0, 1], dtype=np.int8), flag_meanings="rest upper_branch")

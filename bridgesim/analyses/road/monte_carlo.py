@@ -8,10 +8,10 @@ import numpy as np
 
 from bridgesim.analyses import layouts
 from bridgesim.analyses.layouts import Field
-from bridgesim.analyses.result import Result, Variable, coord
 from bridgesim.analyses.road.passage import contact_messages
 from bridgesim.analyses.road.study import VbiStudy
 from bridgesim.models.vbi import initial_vehicle_state, run_batch, static_response
+from bridgesim.result import Result, Variable, coord
 
 #: bytes of profile grid held at once (z and slope); realisations are processed in blocks below it
 _PROFILE_MEMORY = 2.0e8

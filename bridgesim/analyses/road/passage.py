@@ -7,9 +7,9 @@ from numpy.typing import NDArray
 
 from bridgesim.analyses import layouts
 from bridgesim.analyses.layouts import Field
-from bridgesim.analyses.result import Result, Variable, coord
 from bridgesim.analyses.road.study import VbiStudy
 from bridgesim.models.vbi import initial_vehicle_state, run_history, static_response
+from bridgesim.result import Result, Variable, coord
 
 
 def contact_messages(losses: int, axles: str, contact: str, lowest: str = "") -> list[str]:

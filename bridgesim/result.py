@@ -1,4 +1,4 @@
-"""Typed results of analyses: named, dimensioned variables with units and long names.
+"""Typed results of analyses: named, dimensioned variables with units and long names (neutral: below analyses and io).
 
 An analysis returns a :class:`Result`; the ``io`` layer writes it to a
 netCDF4-valid HDF5 file and reads it back, and ``plot`` draws from what it reads.
