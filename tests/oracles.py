@@ -65,3 +65,134 @@ def compiled(rhs, t: float, y: np.ndarray, m: np.ndarray, p: np.ndarray) -> np.n
     out = np.empty((y.shape[1], y.shape[0]))
     rhs(t, np.ascontiguousarray(y.T), np.ascontiguousarray(m.T), np.ascontiguousarray(P.T), out)
     return out.T
+
+
+# --- slab traffic Monte Carlo: the numpy implementation the compiled kernel replaced (issue 25) ---------------
+
+
+def slab_simulate_vehicles(plate, lanes, point, step, n_steps, start, lead, weight, lane_index, owner, n_owners,
+                           normals, uniforms, *, after_exit="drop"):
+    """Deflection w(x, y, t_k) of superposed vehicles on the grid t_k = k h, Eqs. (131)-(132), (141), in numpy.
+
+    Step by step over every vehicle at once: the reference of
+    ``bridgesim.analyses.slab.traffic_kernel`` (which walks the same random streams vehicle by vehicle).
+
+    Parameters
+    ----------
+    plate, lanes, point
+        ``SlabPlate``, sequence of ``TrafficLane`` and the observation point (x, y).
+    step, n_steps : float, int
+        Grid step h and number of steps K (dimensionless time).
+    start : ndarray (V,), int
+        Index of the first grid point at or after each arrival.
+    lead : ndarray (V,)
+        start * h - arrival time, in [0, h).
+    weight : ndarray (V,)
+        A_ij (multiplied by Gamma_m, which holds kappa).
+    lane_index, owner : ndarray (V,), int
+        Lane of each vehicle and the realisation (0..n_owners-1) it belongs to.
+    n_owners : int
+        Realisations R.
+    normals : ndarray (V, K + 1)
+        Standard normals: column 0 moves the vehicle over its lead interval, column k + 1 over step k -> k + 1.
+    uniforms : ndarray (V, K)
+        Uniforms for the Brownian-bridge exit test.
+    after_exit : {"drop", "free"}
+        See ``bridgesim.analyses.slab.traffic_monte_carlo``.
+
+    Returns
+    -------
+    ndarray, shape (n_owners, K + 1)
+    """
+    from bridgesim.analyses.slab.traffic_monte_carlo import first_order_hold_propagator
+
+    n_veh = start.size
+    out = np.zeros((n_owners, n_steps + 1))
+    if n_veh == 0:
+        return out
+    nm = plate.mode_array
+    ns = nm[:, 0].astype(np.float64) * np.pi
+    shape = plate.mode_shapes(point[0], point[1])
+    prop = first_order_hold_propagator(plate.natural_frequencies(), plate.mu, step)
+    eps = np.array([ln.direction for ln in lanes], dtype=np.float64)[lane_index]
+    u = np.array([ln.mean_speed for ln in lanes])[lane_index]
+    sig = np.array([ln.speed_noise for ln in lanes])[lane_index]
+    x_exit = np.array([ln.exit_position for ln in lanes])[lane_index]
+    x_entry = np.array([ln.entry_position for ln in lanes])[lane_index]
+    gam = np.stack([plate.modal_load_factors(ln.lane_position) for ln in lanes])[lane_index]
+    load = gam * weight[:, None]                       # (V, N)
+    x = x_entry + eps * u * lead + sig * np.sqrt(lead) * normals[:, 0]
+    q = np.zeros((n_veh, nm.shape[0]))
+    p = np.zeros_like(q)
+    alive = eps * (x_exit - x) > 0.0
+    sqrt_h = np.sqrt(step)
+    var_h = np.maximum(sig**2 * step, np.finfo(float).tiny)
+    f_old = np.sin(ns * x[:, None]) * load
+    for k in range(n_steps):
+        started = start <= k
+        x_new = np.where(started, x + eps * u * step + sig * sqrt_h * normals[:, k + 1], x)
+        f_new = np.sin(ns * x_new[:, None]) * load
+        on = started if after_exit == "drop" else started & alive
+        f0 = np.where(on[:, None], f_old, 0.0)
+        f1 = np.where(on[:, None], f_new, 0.0)
+        q, p = (prop[:, 0, 0] * q + prop[:, 0, 1] * p + prop[:, 0, 2] * f0 + prop[:, 0, 3] * f1,
+                prop[:, 1, 0] * q + prop[:, 1, 1] * p + prop[:, 1, 2] * f0 + prop[:, 1, 3] * f1)
+        gap0 = np.maximum(eps * (x_exit - x), 0.0)
+        gap1 = np.maximum(eps * (x_exit - x_new), 0.0)
+        crossed = uniforms[:, k] < np.exp(-2.0 * gap0 * gap1 / var_h)
+        alive = np.where(started, alive & (gap1 > 0.0) & ~crossed, alive)
+        x = x_new
+        f_old = f_new
+        counted = (start <= k + 1) & alive if after_exit == "drop" else start <= k + 1
+        contrib = np.where(counted, q @ shape, 0.0)
+        out[:, k + 1] = np.bincount(owner, weights=contrib, minlength=n_owners)
+    return out
+
+
+def slab_traffic_samples(plate, lanes, point, times, *, realisations, seed, path_offset=0, step=1e-3,
+                         after_exit="drop", chunk=256):
+    """w at ``times`` of every realisation, shape (R, K), by :func:`slab_simulate_vehicles` (the numpy path of 2026).
+
+    Realisation r (global index path_offset + r) draws, lane by lane from ``realisation_rng(seed, r, j)``, its
+    arrivals and weights, then ``standard_normal((k, K + 1))`` and ``uniform(size=(k, K))``: the streams the
+    compiled kernel reproduces.  ``chunk`` realisations are simulated together (16 bytes per vehicle and step).
+    """
+    from bridgesim.analyses.slab.traffic_monte_carlo import as_times
+    from bridgesim.loads.poisson_traffic import realisation_rng, sample_lane_arrivals
+
+    t = as_times(times)
+    t_end = float(t.max())
+    n_steps = max(1, int(np.ceil(t_end / step)))
+    h = t_end / n_steps if t_end > 0.0 else step
+    grid = np.arange(n_steps + 1) * h
+    samples = np.empty((realisations, t.size))
+    for c0 in range(0, realisations, chunk):
+        rc = min(chunk, realisations - c0)
+        starts, leads, weights, lane_idx, owners, normals, uniforms = [], [], [], [], [], [], []
+        for r in range(rc):
+            for j, lane in enumerate(lanes):
+                rng = realisation_rng(seed, path_offset + c0 + r, j)
+                arr = sample_lane_arrivals(lane, t_end, rng)
+                k = arr.times.size
+                if k == 0:
+                    continue
+                st = np.ceil(arr.times / h).astype(np.int64)
+                starts.append(st)
+                leads.append(st * h - arr.times)
+                weights.append(arr.weights)
+                lane_idx.append(np.full(k, j, dtype=np.int64))
+                owners.append(np.full(k, r, dtype=np.int64))
+                normals.append(rng.standard_normal((k, n_steps + 1)))
+                uniforms.append(rng.uniform(size=(k, n_steps)))
+        if starts:
+            w = slab_simulate_vehicles(
+                plate, lanes, point, h, n_steps,
+                np.concatenate(starts), np.concatenate(leads), np.concatenate(weights),
+                np.concatenate(lane_idx), np.concatenate(owners), rc,
+                np.concatenate(normals), np.concatenate(uniforms), after_exit=after_exit,
+            )
+        else:
+            w = np.zeros((rc, n_steps + 1))
+        for i in range(rc):
+            samples[c0 + i] = np.interp(t, grid, w[i])
+    return samples
