@@ -6,11 +6,14 @@ modal equations (132),
 
     chi'' + mu chi' + omega_nm^2 chi = A Gamma_m sin(n pi x(s)),
 
-for all vehicles and realisations at once (the plate is linear, so vehicles
+for every vehicle of every realisation (the plate is linear, so vehicles
 superpose).  Each step uses the exact propagator of the damped oscillator for a
 forcing linear over the step (first-order hold), so the stiff high modes impose no
 step limit.  Exit (first passage through the far edge) is detected with the
-Brownian-bridge crossing probability.
+Brownian-bridge crossing probability.  The vehicles run in one compiled kernel,
+parallel over realisations (:mod:`bridgesim.analyses.slab.traffic_kernel`), which
+continues each realisation's numpy streams itself: the numbers are those the
+numpy implementation drew (kept as ``tests/oracles.py::slab_traffic_samples``).
 
 after_exit = "drop" counts a vehicle's response only while it is on the plate, the
 bookkeeping of the thesis's Eqs. (142)-(143) and of `moments`; "free" is the
@@ -47,6 +50,7 @@ __all__ = [
     "AfterExit",
     "TrafficMCResult",
     "first_order_hold_propagator",
+    "kernel_constants",
     "simulate_vehicles",
     "traffic_monte_carlo",
     "PooledMoments",
@@ -88,24 +92,60 @@ def first_order_hold_propagator(
     return out
 
 
+def kernel_constants(plate: SlabPlate, lanes: Sequence[TrafficLane], point: tuple[float, float],
+                     step: float) -> dict[str, NDArray[np.float64]]:
+    """The plate, lane and step constants of the kernel (:func:`bridgesim.analyses.slab.traffic_kernel.run_kernel`).
+
+    Parameters
+    ----------
+    plate, lanes, point
+        Plate, lanes and observation point (x, y).
+    step : float
+        h (dimensionless time).
+
+    Returns
+    -------
+    dict of ndarray
+        Per lane, shape (L,): ``eu`` = eps u_0, ``sig`` = sigma_v, ``var_h`` = max(sigma_v^2 h, tiny),
+        ``x_entry``, ``x_exit``, ``eps``; ``gam`` (L, N), Gamma_m(y_0j) of Eq. (133); per mode, shape (N,):
+        ``ns`` = n pi and ``shape`` = sin(n pi x) sin(m pi y) at the point; ``prop`` (N, 2, 4), the
+        first-order-hold propagator of the step.
+    """
+    eps = np.array([ln.direction for ln in lanes], dtype=np.float64)
+    u = np.array([ln.mean_speed for ln in lanes], dtype=np.float64)
+    sig = np.array([ln.speed_noise for ln in lanes], dtype=np.float64)
+    return {
+        "eu": eps * u,
+        "sig": sig,
+        "var_h": np.maximum(sig**2 * step, np.finfo(float).tiny),
+        "x_entry": np.array([ln.entry_position for ln in lanes], dtype=np.float64),
+        "x_exit": np.array([ln.exit_position for ln in lanes], dtype=np.float64),
+        "eps": eps,
+        "gam": np.stack([plate.modal_load_factors(ln.lane_position) for ln in lanes]).reshape(len(lanes), -1),
+        "ns": plate.mode_array[:, 0].astype(np.float64) * np.pi,
+        "shape": np.asarray(plate.mode_shapes(point[0], point[1]), dtype=np.float64).reshape(-1),
+        "prop": first_order_hold_propagator(plate.natural_frequencies(), plate.mu, step),
+    }
+
+
 def simulate_vehicles(
     plate: SlabPlate,
     lanes: Sequence[TrafficLane],
     point: tuple[float, float],
     step: float,
     n_steps: int,
+    counts: NDArray[np.int64],
+    streams: NDArray[np.uint64],
     start: NDArray[np.int64],
     lead: NDArray[np.float64],
     weight: NDArray[np.float64],
-    lane_index: NDArray[np.int64],
-    owner: NDArray[np.int64],
-    n_owners: int,
-    normals: NDArray[np.float64],
-    uniforms: NDArray[np.float64],
     *,
     after_exit: AfterExit = "drop",
+    constants: dict[str, NDArray[np.float64]] | None = None,
 ) -> NDArray[np.float64]:
     """Deflection w(x, y, t_k) of superposed vehicles on the grid t_k = k h, Eqs. (131)-(132), (141).
+
+    One compiled kernel (:mod:`bridgesim.analyses.slab.traffic_kernel`), parallel over realisations.
 
     Parameters
     ----------
@@ -113,67 +153,76 @@ def simulate_vehicles(
         Plate, lanes and observation point (x, y).
     step, n_steps : float, int
         Grid step h and number of steps K.
+    counts : ndarray (R, L), int
+        Vehicles of realisation r on lane j.
+    streams : ndarray (R, L, 4), uint64
+        PCG64 state of (r, j) after its arrivals and weights (:func:`bridgesim.solvers.pcg64.stream_words`),
+        from which the normals ``(k, K + 1)`` (column 0 moves the vehicle over its lead interval, column
+        k + 1 over step k -> k + 1) and then the uniforms ``(k, K)`` of the Brownian-bridge exit test are drawn.
     start : ndarray (V,), int
-        Index of the first grid point at or after each arrival.
+        Index of the first grid point at or after each arrival; vehicles ordered by realisation, lane, arrival.
     lead : ndarray (V,)
         start * h - arrival time, in [0, h).
     weight : ndarray (V,)
         A_ij (multiplied by Gamma_m, which holds kappa).
-    lane_index, owner : ndarray (V,), int
-        Lane of each vehicle and the realisation (0..n_owners-1) it belongs to.
-    normals : ndarray (V, K + 1)
-        Standard normals: column 0 moves the vehicle over its lead interval, column
-        k + 1 over step k -> k + 1.
-    uniforms : ndarray (V, K)
-        Uniforms for the Brownian-bridge exit test.
     after_exit : {"drop", "free"}
         See the module docstring.
+    constants : dict, optional
+        :func:`kernel_constants` of (plate, lanes, point, step), if already computed.
 
     Returns
     -------
-    ndarray, shape (n_owners, K + 1)
+    ndarray, shape (R, K + 1)
     """
-    n_veh = start.size
-    out = np.zeros((n_owners, n_steps + 1))
-    if n_veh == 0:
-        return out
-    nm = plate.mode_array
-    ns = nm[:, 0].astype(np.float64) * np.pi
-    shape = plate.mode_shapes(point[0], point[1])
-    prop = first_order_hold_propagator(plate.natural_frequencies(), plate.mu, step)
-    eps = np.array([ln.direction for ln in lanes], dtype=np.float64)[lane_index]
-    u = np.array([ln.mean_speed for ln in lanes])[lane_index]
-    sig = np.array([ln.speed_noise for ln in lanes])[lane_index]
-    x_exit = np.array([ln.exit_position for ln in lanes])[lane_index]
-    x_entry = np.array([ln.entry_position for ln in lanes])[lane_index]
-    gam = np.stack([plate.modal_load_factors(ln.lane_position) for ln in lanes])[lane_index]
-    load = gam * weight[:, None]                       # (V, N)
-    x = x_entry + eps * u * lead + sig * np.sqrt(lead) * normals[:, 0]
-    q = np.zeros((n_veh, nm.shape[0]))
-    p = np.zeros_like(q)
-    alive = eps * (x_exit - x) > 0.0
-    sqrt_h = np.sqrt(step)
-    var_h = np.maximum(sig**2 * step, np.finfo(float).tiny)
-    f_old = np.sin(ns * x[:, None]) * load
-    for k in range(n_steps):
-        started = start <= k
-        x_new = np.where(started, x + eps * u * step + sig * sqrt_h * normals[:, k + 1], x)
-        f_new = np.sin(ns * x_new[:, None]) * load
-        on = started if after_exit == "drop" else started & alive
-        f0 = np.where(on[:, None], f_old, 0.0)
-        f1 = np.where(on[:, None], f_new, 0.0)
-        q, p = (prop[:, 0, 0] * q + prop[:, 0, 1] * p + prop[:, 0, 2] * f0 + prop[:, 0, 3] * f1,
-                prop[:, 1, 0] * q + prop[:, 1, 1] * p + prop[:, 1, 2] * f0 + prop[:, 1, 3] * f1)
-        gap0 = np.maximum(eps * (x_exit - x), 0.0)
-        gap1 = np.maximum(eps * (x_exit - x_new), 0.0)
-        crossed = uniforms[:, k] < np.exp(-2.0 * gap0 * gap1 / var_h)
-        alive = np.where(started, alive & (gap1 > 0.0) & ~crossed, alive)
-        x = x_new
-        f_old = f_new
-        counted = (start <= k + 1) & alive if after_exit == "drop" else start <= k + 1
-        contrib = np.where(counted, q @ shape, 0.0)
-        out[:, k + 1] = np.bincount(owner, weights=contrib, minlength=n_owners)
-    return out
+    from bridgesim.analyses.slab.traffic_kernel import run_kernel
+
+    if constants is None:
+        constants = kernel_constants(plate, lanes, point, step)
+    return run_kernel(n_steps, step, after_exit == "drop", counts, streams, start, lead, weight, constants)
+
+
+def _samples(plate: SlabPlate, lanes: Sequence[TrafficLane], point: tuple[float, float], t: NDArray[np.float64],
+             realisations: int, seed: int, path_offset: int, step: float, after_exit: AfterExit, chunk: int,
+             progress: "Callable[[int, int], None] | None" = None) -> NDArray[np.float64]:
+    """w at the times ``t`` (K,) of realisations path_offset .. path_offset + R - 1, shape (R, K), one kernel call per chunk."""
+    from bridgesim.solvers.pcg64 import stream_words
+
+    t_end = float(t.max())
+    n_steps = max(1, int(np.ceil(t_end / step)))
+    h = t_end / n_steps if t_end > 0.0 else step
+    grid = np.arange(n_steps + 1) * h
+    constants = kernel_constants(plate, lanes, point, h)
+    samples = np.empty((realisations, t.size))
+    n_lanes = len(lanes)
+    for c0 in range(0, realisations, chunk):
+        rc = min(chunk, realisations - c0)
+        counts = np.zeros((rc, n_lanes), dtype=np.int64)
+        streams = np.zeros((rc, n_lanes, 4), dtype=np.uint64)
+        starts, leads, weights = [], [], []
+        for r in range(rc):
+            for j, lane in enumerate(lanes):
+                rng = realisation_rng(seed, path_offset + c0 + r, j)
+                arr = sample_lane_arrivals(lane, t_end, rng)
+                k = arr.times.size
+                counts[r, j] = k
+                if k == 0:
+                    continue
+                st = np.ceil(arr.times / h).astype(np.int64)
+                starts.append(st)
+                leads.append(st * h - arr.times)
+                weights.append(arr.weights)
+                streams[r, j] = stream_words(rng)  # the normals and uniforms continue this stream in the kernel
+        if starts:
+            w = simulate_vehicles(plate, lanes, point, h, n_steps, counts, streams, np.concatenate(starts),
+                                  np.concatenate(leads), np.concatenate(weights), after_exit=after_exit,
+                                  constants=constants)
+        else:
+            w = np.zeros((rc, n_steps + 1))
+        for i in range(rc):
+            samples[c0 + i] = np.interp(t, grid, w[i])
+        if progress is not None:
+            progress(c0 + rc, realisations)
+    return samples
 
 
 @dataclass(frozen=True)
@@ -240,7 +289,7 @@ def traffic_monte_carlo(
         "drop" reproduces the bookkeeping of `moments`; "free" keeps the plate's free
         vibration after a vehicle has left (physical).
     chunk : int
-        Realisations simulated together; memory ~ 16 bytes x vehicles x steps per chunk.
+        Realisations per kernel call; memory 8 bytes x (steps + 1) per realisation of a chunk.
 
     Returns
     -------
@@ -251,40 +300,7 @@ def traffic_monte_carlo(
         raise ValueError("realisations must be >= 2")
     if after_exit not in ("drop", "free"):
         raise ValueError(f"unknown after_exit {after_exit!r}")
-    t_end = float(t.max())
-    n_steps = max(1, int(np.ceil(t_end / step)))
-    h = t_end / n_steps if t_end > 0.0 else step
-    grid = np.arange(n_steps + 1) * h
-    samples = np.empty((realisations, t.size))
-    for c0 in range(0, realisations, chunk):
-        rc = min(chunk, realisations - c0)
-        starts, leads, weights, lane_idx, owners, normals, uniforms = [], [], [], [], [], [], []
-        for r in range(rc):
-            for j, lane in enumerate(lanes):
-                rng = realisation_rng(seed, path_offset + c0 + r, j)
-                arr = sample_lane_arrivals(lane, t_end, rng)
-                k = arr.times.size
-                if k == 0:
-                    continue
-                st = np.ceil(arr.times / h).astype(np.int64)
-                starts.append(st)
-                leads.append(st * h - arr.times)
-                weights.append(arr.weights)
-                lane_idx.append(np.full(k, j, dtype=np.int64))
-                owners.append(np.full(k, r, dtype=np.int64))
-                normals.append(rng.standard_normal((k, n_steps + 1)))
-                uniforms.append(rng.uniform(size=(k, n_steps)))
-        if starts:
-            w = simulate_vehicles(
-                plate, lanes, point, h, n_steps,
-                np.concatenate(starts), np.concatenate(leads), np.concatenate(weights),
-                np.concatenate(lane_idx), np.concatenate(owners), rc,
-                np.concatenate(normals), np.concatenate(uniforms), after_exit=after_exit,
-            )
-        else:
-            w = np.zeros((rc, n_steps + 1))
-        for i in range(rc):
-            samples[c0 + i] = np.interp(t, grid, w[i])
+    samples = _samples(plate, lanes, point, t, realisations, seed, path_offset, step, after_exit, max(1, int(chunk)))
     mean = samples.mean(axis=0)
     var = samples.var(axis=0, ddof=1)
     m4 = np.mean((samples - mean) ** 4, axis=0)
@@ -311,39 +327,33 @@ class PooledMoments:
 
 def pooled_monte_carlo(plate: SlabPlate, lanes: Sequence[TrafficLane], point: tuple[float, float], times: ArrayLike,
                        *, realisations: int, seed: int, step: float, after_exit: AfterExit,
-                       memory: float = 2.0e8, progress: "Callable[[int, int], None] | None" = None) -> PooledMoments:
-    """E[w] and Var[w] by :func:`traffic_monte_carlo` in batches that keep the random numbers under ``memory`` bytes.
+                       memory: float = 2.0e8, work: float = 3.0e7,
+                       progress: "Callable[[int, int], None] | None" = None) -> PooledMoments:
+    """E[w] and Var[w] as :func:`traffic_monte_carlo`, in blocks of realisations, reporting progress after each.
 
-    Batches run over the global realisation index (``path_offset``), so the result does not
-    depend on the batching; the moments are those of the pooled samples: sample mean,
-    unbiased variance, standard errors s/sqrt(R) and sqrt((m_4 - s^4)/R).
+    Every realisation draws its own streams (global index r), so the result does not
+    depend on the blocking; the moments are those of the pooled samples: sample mean,
+    unbiased variance, standard errors s/sqrt(R) and sqrt((m_4 - s^4)/R).  A block is one
+    kernel call, and an interrupt (KeyboardInterrupt, SIGTERM) or a progress report waits for it: at most
+    256 realisations, ``memory`` bytes of deflection histories and about ``work`` vehicle-steps (about
+    0.1 s on one core).
 
     Parameters
     ----------
     plate, lanes, point, times : as :func:`traffic_monte_carlo` (times (K,), dimensionless).
     realisations : R >= 2. seed : integer seed. step : time step. after_exit : ``"drop"`` or ``"free"``.
-    memory : bytes of normals and uniforms (16 per vehicle and step) one chunk may hold.
+    memory : bytes of the histories w(t_k) (8 per realisation and step) one block may hold.
+    work : expected vehicles x steps of one block.
     progress : ``progress(done_realisations, R)``.
     """
     t = np.asarray(times, dtype=float)
     t_end = float(t.max())
     n_steps = max(1, int(np.ceil(t_end / step)))
     per_real = max(1.0, sum(ln.arrival_rate for ln in lanes) * t_end)
-    chunk = int(max(1, min(256, memory / (16.0 * per_real * (n_steps + 1)))))
-    batch = max(chunk, min(realisations, 8 * chunk))
-    sizes = [batch] * (realisations // batch) + ([realisations % batch] if realisations % batch else [])
-    if len(sizes) > 1 and sizes[-1] < 2:  # traffic_monte_carlo needs two realisations per call
-        sizes[-2] += sizes.pop()
-    parts = []
-    done = 0
-    for r in sizes:
-        res = traffic_monte_carlo(plate, lanes, point, t, realisations=r, seed=seed, path_offset=done, step=step,
-                                  after_exit=after_exit, chunk=chunk)
-        parts.append(res.samples)
-        done += r
-        if progress is not None:
-            progress(done, realisations)
-    samples = np.concatenate(parts, axis=0)
+    chunk = int(max(1, min(256, memory / (8.0 * (n_steps + 1)), work / (per_real * (n_steps + 1)))))
+    if after_exit not in ("drop", "free"):
+        raise ValueError(f"unknown after_exit {after_exit!r}")
+    samples = _samples(plate, lanes, point, as_times(t), realisations, seed, 0, step, after_exit, chunk, progress)
     mean = samples.mean(axis=0)
     var = samples.var(axis=0, ddof=1)
     m4 = np.mean((samples - mean) ** 4, axis=0)

@@ -7,6 +7,7 @@ from bridgesim.analyses.slab.moments import exact_moments, mean_exact, moments, 
 from bridgesim.analyses.slab.traffic_monte_carlo import simulate_vehicles, traffic_monte_carlo
 from bridgesim.loads.poisson_traffic import LognormalWeights, TrafficLane, two_lane_traffic
 from bridgesim.models.slab import PlatePhysical, SlabPlate, plate_from_physical
+from bridgesim.solvers import pcg64
 
 
 def duhamel_sine(omega, mu, gamma, big_omega, s):
@@ -31,9 +32,10 @@ def _within(est, se, exact, k=4.0, floor=0.0):
 def test_single_vehicle_without_speed_noise_equals_duhamel_closed_form(after_exit):
     ln = TrafficLane(1.0, 0.5, 0.0, 1, 0.25, LognormalWeights(1.0, 1.0))
     h, n_steps = 1e-3, 3000
-    w = simulate_vehicles(PLATE, [ln], POINT, h, n_steps, np.array([0]), np.array([0.0]), np.array([1.3]),
-                          np.array([0]), np.array([0]), 1, np.zeros((1, n_steps + 1)),
-                          np.ones((1, n_steps)), after_exit=after_exit)[0]
+    # sigma_v = 0: the stream's normals move nothing and no uniform lies below exp(-inf) = 0
+    streams = pcg64.stream_words(np.random.default_rng(0))[None, None, :]
+    w = simulate_vehicles(PLATE, [ln], POINT, h, n_steps, np.array([[1]]), streams, np.array([0]), np.array([0.0]),
+                          np.array([1.3]), after_exit=after_exit)[0]
     s = np.arange(n_steps + 1) * h
     gam = PLATE.modal_load_factors(0.25)
     shape = PLATE.mode_shapes(*POINT)
