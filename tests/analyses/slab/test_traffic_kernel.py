@@ -65,6 +65,17 @@ def test_pcg64_streams_continue_numpy_generators_to_the_bit():
     assert _advance(later, 123_457) == (final[0], final[1])
 
 
+@pytest.mark.parametrize("count", [0, 1, 2, 3, 8, 97, 4001])
+def test_skipping_any_number_of_normals_leaves_numpys_state(count):
+    """The paired walk of skip_normals (two outputs per product) ends where numpy does, odd counts and rejections included."""
+    for seed in range(20):
+        rng = np.random.default_rng(seed)
+        w = pcg64.stream_words(rng)
+        rng.standard_normal(count)
+        after = pcg64.stream_words(rng)
+        assert _skip(w, count) == (after[0], after[1])
+
+
 def test_stream_words_refuses_what_it_cannot_continue():
     with pytest.raises(TypeError, match="PCG64"):
         pcg64.stream_words(np.random.Generator(np.random.MT19937(1)))
