@@ -82,11 +82,12 @@ def _make_kernel_py(dep_token: int):
     """
 
     def _kernel_py(n_steps, step, sqrt_h, drop, counts, streams, start, lead, weight, eu, sig, var_h, x_entry,
-                   x_exit, eps, gam, ns, shape, prop, out):  # pragma: no cover - compiled by numba
+                   x_exit, eps, gam, n_pi, n_of, shape, prop, out):  # pragma: no cover - compiled by numba
         if dep_token == -1:  # never true; ties numba's cache key to the helper sources
             return
         R, L = counts.shape
-        N = ns.shape[0]
+        N = n_of.shape[0]
+        D = n_pi.shape[0]
         n_veh_max = 0
         for r in range(R):
             for j in range(L):
@@ -104,6 +105,7 @@ def _make_kernel_py(dep_token: int):
             load = np.empty(N)
             f_old = np.empty(N)
             f_new = np.empty(N)
+            sn = np.empty(D)  # sin(n pi x) of each distinct n: modes (n, 1..M) share it
             q = np.empty(N)
             p = np.empty(N)
             n_r = off[r * L + L] - off[r * L]
@@ -146,17 +148,21 @@ def _make_kernel_py(dep_token: int):
                         continue  # never on the plate: no force (free) or never counted (drop)
                     s_hi, s_lo = rows[i, 2], rows[i, 3]
                     b_hi, b_lo = advance(u_hi, u_lo, c_hi, c_lo, i * n_steps + sv)
+                    for d in range(D):
+                        sn[d] = fast_sin(n_pi[d] * x)
                     for m in range(N):
                         load[m] = gam[j, m] * weight[v]
-                        f_old[m] = fast_sin(ns[m] * x) * load[m]
+                        f_old[m] = sn[n_of[m]] * load[m]
                         q[m] = 0.0
                         p[m] = 0.0
                     k = sv
                     while k < n_steps:
                         s_hi, s_lo, z = standard_normal(s_hi, s_lo, c_hi, c_lo)
                         x_new = (x + dj) + bj * z
+                        for d in range(D):
+                            sn[d] = fast_sin(n_pi[d] * x_new)
                         for m in range(N):
-                            f_new[m] = fast_sin(ns[m] * x_new) * load[m]
+                            f_new[m] = sn[n_of[m]] * load[m]
                         c = 0.0
                         for m in range(N):
                             qm = q[m]
@@ -263,8 +269,9 @@ def run_kernel(n_steps: int, step: float, drop: bool, counts: np.ndarray, stream
     c = np.ascontiguousarray
     k = {name: c(constants[name], dtype=np.float64) for name in
          ("eu", "sig", "var_h", "x_entry", "x_exit", "eps", "gam", "ns", "shape", "prop")}
+    n_pi, n_of = np.unique(k["ns"], return_inverse=True)  # the distinct n pi: one sine each per step
     _get_kernel()(int(n_steps), float(step), math.sqrt(step), bool(drop), c(counts, dtype=np.int64),
                   c(streams, dtype=np.uint64), c(start, dtype=np.int64), c(lead, dtype=np.float64),
                   c(weight, dtype=np.float64), k["eu"], k["sig"], k["var_h"], k["x_entry"], k["x_exit"], k["eps"],
-                  k["gam"], k["ns"], k["shape"], k["prop"], out)
+                  k["gam"], n_pi, n_of.astype(np.int64).reshape(-1), k["shape"], k["prop"], out)
     return out

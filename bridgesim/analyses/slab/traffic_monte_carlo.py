@@ -351,6 +351,8 @@ def pooled_monte_carlo(plate: SlabPlate, lanes: Sequence[TrafficLane], point: tu
     n_steps = max(1, int(np.ceil(t_end / step)))
     per_real = max(1.0, sum(ln.arrival_rate for ln in lanes) * t_end)
     chunk = int(max(1, min(256, memory / (8.0 * (n_steps + 1)), work / (per_real * (n_steps + 1)))))
+    if realisations < 2:
+        raise ValueError("realisations must be >= 2")
     if after_exit not in ("drop", "free"):
         raise ValueError(f"unknown after_exit {after_exit!r}")
     samples = _samples(plate, lanes, point, as_times(t), realisations, seed, 0, step, after_exit, chunk, progress)
