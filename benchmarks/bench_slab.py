@@ -88,17 +88,18 @@ def main() -> None:
     t0 = time.perf_counter()
     pooled_monte_carlo(s.plate, lanes, pt, t[:11], realisations=2, seed=seed, step=STEP, after_exit=after)
     print(f"first kernel call in this process (compile or cache load + a tiny run): {time.perf_counter() - t0:.2f} s")
-    olds, news = [], []
+    olds, news, cpus = [], [], []
     for rep in range(REPEATS):
         t0 = time.perf_counter()
         old = slab_traffic_samples(s.plate, lanes, pt, t, realisations=REALISATIONS, seed=seed, step=STEP,
                                    after_exit=after, chunk=old_chunk)
         olds.append(time.perf_counter() - t0)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         new = pooled_monte_carlo(s.plate, lanes, pt, t, realisations=REALISATIONS, seed=seed, step=STEP, after_exit=after)
         news.append(time.perf_counter() - t0)
-        print(f"  pair {rep + 1}: numpy {olds[-1]:.2f} s, kernel {news[-1]:.3f} s, ratio {olds[-1] / news[-1]:.0f}x  "
-              f"(load average {os.getloadavg()[0]:.2f})")
+        cpus.append(time.process_time() - c0)
+        print(f"  pair {rep + 1}: numpy {olds[-1]:.2f} s, kernel {news[-1]:.3f} s ({cpus[-1]:.3f} CPU-s over its threads), "
+              f"ratio {olds[-1] / news[-1]:.0f}x  (load average {os.getloadavg()[0]:.2f})")
     mean_old = old.mean(axis=0)
     rel = np.abs(new.mean - mean_old).max() / np.abs(mean_old).max()
     t_old, t_new = statistics.median(olds), statistics.median(news)
