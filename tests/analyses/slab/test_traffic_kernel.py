@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
@@ -11,6 +12,7 @@ import time
 
 import numpy as np
 import pytest
+import yaml
 from numba import njit
 from oracles import slab_traffic_samples
 
@@ -191,3 +193,43 @@ def test_sigterm_lands_between_kernel_blocks():
     assert proc.returncode == 130, err
     assert out.strip().endswith("interrupted")
     assert waited < 30.0
+
+
+# Runs `bridgesim run` in-process, then lists every numba dispatcher that compiled an overload instead of loading it
+# from the cache (as tests/solvers/test_fractional_cache.py does for the fractional kernels).
+_PROBE = textwrap.dedent("""
+    import gc, json, sys
+    from bridgesim.cli import main
+    sys.argv = ["bridgesim", "run", sys.argv[1], "-o", sys.argv[2], "--force"]
+    try:
+        main()
+    except SystemExit as exc:
+        if exc.code not in (0, None):
+            raise
+    from numba.core.registry import CPUDispatcher
+    compiled = sorted(f"{d.py_func.__module__}.{d.__name__}" for d in gc.get_objects()
+                      if isinstance(d, CPUDispatcher) and len(d.overloads) > sum(d.stats.cache_hits.values()))
+    print("PROBE" + json.dumps(compiled))
+""")
+
+
+def test_a_second_fresh_process_of_a_traffic_monte_carlo_run_compiles_nothing(tmp_path):
+    cfg = tmp_path / "slab.yaml"
+    cfg.write_text(yaml.safe_dump({
+        "name": "cache_slab", "seed": 2,
+        "model": {"kind": "slab", "dimensionless": {"mu": 0.3, "aspect": 3.0}, "modes": {"n": 2, "m": 2}},
+        "load": {"kind": "poisson_traffic", "lanes": [
+            {"rate": 0.4, "mean_speed": 0.8, "speed_noise": 0.3, "weight_mean": 1.0, "weight_mean_square": 1.2, "y": y}
+            for y in (0.25, 0.75)]},
+        "analysis": {"kind": "traffic_monte_carlo", "time": {"start": 0.0, "stop": 2.0, "num": 5}, "realisations": 8,
+                     "step": 0.01},
+    }))
+
+    def compiled() -> list[str]:
+        r = subprocess.run([sys.executable, "-c", _PROBE, str(cfg), str(tmp_path / "runs")], capture_output=True,
+                           text=True, timeout=600)
+        assert r.returncode == 0, r.stderr[-2000:]
+        return json.loads([ln for ln in r.stdout.splitlines() if ln.startswith("PROBE")][-1][len("PROBE"):])
+
+    compiled()  # warms the cache (may compile)
+    assert compiled() == []
