@@ -3,7 +3,7 @@
 1000 ISO 8608 class A road realisations x 20 speeds (10-30 m/s) of ``truck_2axle`` on a 25 m simply
 supported deck (EI = 3.0e10 N m^2, m = 12 t/m, 2 % damping, 10 modes), 50 m approach: 20 000 coupled
 passages as one numba batch (RK4, default step).  Baseline in the same process: ``scipy.integrate.solve_ivp``
-(RK45, rtol 1e-6, atol 1e-9) on the same coupled equations (``bridgesim.models.vbi.coupled_rhs``) for a few
+(RK45, rtol 1e-6, atol 1e-9) on the same coupled equations (``tests/oracles.py::coupled_rhs``) for a few
 of these passages.  Reports the time per passage of each, their ratio, the batch wall time and the DAF
 difference of the cases solved both ways.  Then it times a whole ``bridgesim run configs/road_vbi.yaml``
 process (fresh output folder) beside the run's own compute time from its log line ``done in ... s``.
@@ -24,12 +24,15 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
+
+from oracles import coupled_rhs  # noqa: E402  (the plain-numpy twin of the kernel, the baseline)
 
 from bridgesim.analyses.road.study import VbiStudy  # noqa: E402
 from bridgesim.loads.roughness import Iso8608  # noqa: E402
 from bridgesim.loads.vehicles import truck_2axle  # noqa: E402
 from bridgesim.models.beam import BeamParameters, beam_modes  # noqa: E402
-from bridgesim.models.vbi import VbiSystem, coupled_rhs, initial_vehicle_state, run_batch, static_response  # noqa: E402
+from bridgesim.models.vbi import VbiSystem, initial_vehicle_state, run_batch, static_response  # noqa: E402
 
 SPEEDS = np.linspace(10.0, 30.0, 20)
 REALISATIONS = 1000

@@ -196,3 +196,47 @@ def slab_traffic_samples(plate, lanes, point, times, *, realisations, seed, path
         for i in range(rc):
             samples[c0 + i] = np.interp(t, grid, w[i])
     return samples
+
+
+def coupled_rhs(system, speed: float, approach: float, grid, realisation: int = 0):
+    """Plain-numpy twin of the coupled vehicle-bridge equations (V1)-(V4) of ``bridgesim.models.vbi``, for
+    ``scipy.integrate.solve_ivp`` (moving forces and tyred axles; no moving masses), evaluating the mode shapes
+    at the wheels at every call: the reference of the compiled passage kernel.  ``system`` is a
+    ``bridgesim.models.vbi.VbiSystem``, ``grid`` a ``bridgesim.loads.roughness`` profile grid.
+
+    Returns
+    -------
+    callable ``f(t, y) -> dy/dt`` with y = (q, qd, z, zd), t = 0 when the front axle is at -approach.
+    """
+    veh = system.vehicle
+    if np.any(veh.rigid_mass > 0):
+        raise ValueError("coupled_rhs does not handle moving masses")
+    omega = np.asarray(system.modes.omega, float)
+    zeta = np.asarray(system.modes.zeta, float) * np.ones_like(omega)
+    nm, nv = omega.size, veh.n_dof
+    minv = np.linalg.inv(veh.mass) if nv else np.zeros((0, 0))
+    w_st = system.static_loads
+    tyred = np.flatnonzero(veh.axle_dof >= 0)
+    d = veh.axle_dof[tyred]
+    sel = np.zeros((nv, veh.n_axles))
+    sel[d, tyred] = 1.0
+    unilateral = system.contact == "unilateral"
+
+    def f(t: float, y: np.ndarray) -> np.ndarray:
+        q, qd, z, zd = y[:nm], y[nm:2 * nm], y[2 * nm:2 * nm + nv], y[2 * nm + nv:]
+        x = -approach + speed * t - veh.axle_offset
+        phi = system.shapes(x, 0)
+        dphi = system.shapes(x, 1)
+        r, rp, _ = grid(x, realisation)
+        c = phi.T @ q + r
+        cd = phi.T @ qd + speed * (dphi.T @ q) + speed * rp
+        fd = np.zeros(veh.n_axles)
+        fd[tyred] = veh.tyre_stiffness[tyred] * (c[tyred] - z[d]) + veh.tyre_damping[tyred] * (cd[tyred] - zd[d])
+        if unilateral:
+            fd = np.maximum(fd, -w_st)
+        force = w_st + fd
+        qdd = -2 * zeta * omega * qd - omega**2 * q - phi @ force
+        zdd = minv @ (sel @ fd - veh.stiffness @ z - veh.damping @ zd) if nv else np.zeros(0)
+        return np.concatenate([qd, qdd, zd, zdd])
+
+    return f

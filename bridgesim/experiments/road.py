@@ -20,8 +20,7 @@ import numpy as np
 from bridgesim.config import Experiment
 from bridgesim.experiments import ExperimentError, Parameter, Progress
 from bridgesim.result import Result
-
-_RK4_LIMIT = 2.0 * math.sqrt(2.0)
+from bridgesim.solvers.stability import RK4_IMAGINARY_LIMIT
 
 
 def _vehicle(spec, gravity: float):
@@ -172,13 +171,13 @@ def check(exp: Experiment) -> list[tuple[str, str]]:
     dt, adt = s.steps(_v_max(exp))
     w_b = float(np.max(s.system.modes.omega))
     w_v = float(np.max(s.system.vehicle.natural_frequencies())) if s.system.vehicle.n_dof else 0.0
-    if dt * max(w_b, w_v) >= 0.9 * _RK4_LIMIT:
+    if dt * max(w_b, w_v) >= 0.9 * RK4_IMAGINARY_LIMIT:
         problems.append(("analysis.dt", f"dt = {dt:g} s is beyond the RK4 stability limit 2.83/omega_max = "
-                         f"{_RK4_LIMIT / max(w_b, w_v):.3g} s (omega_max = {max(w_b, w_v):.4g} rad/s); leave dt out "
+                         f"{RK4_IMAGINARY_LIMIT / max(w_b, w_v):.3g} s (omega_max = {max(w_b, w_v):.4g} rad/s); leave dt out "
                          "for the default or fewer model.modes"))
-    if w_v and adt * w_v >= 0.9 * _RK4_LIMIT:
+    if w_v and adt * w_v >= 0.9 * RK4_IMAGINARY_LIMIT:
         problems.append(("analysis.approach_dt", f"approach_dt = {adt:g} s is beyond the RK4 stability limit "
-                         f"{_RK4_LIMIT / w_v:.3g} s of the vehicle"))
+                         f"{RK4_IMAGINARY_LIMIT / w_v:.3g} s of the vehicle"))
     problems += _profile_problems(exp, s)
     return problems
 

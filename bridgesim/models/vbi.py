@@ -38,7 +38,8 @@ passages in parallel numba kernels (called over blocks of roads, see :func:`run_
 shapes (and slopes) at every wheel are tabulated at each stage time :math:`t_k + \{0, h/2, h\}`
 from ``BeamModes.shape`` (exact, not interpolated).  The approach (vehicle only, deck at rest) uses
 the largest step :math:`\le` ``approach_dt`` that ends exactly when the first axle reaches the deck.
-Stability needs :math:`h\,\omega_{max} < 2.78`.  The order (4) is tested in ``tests/models/test_vbi.py``.
+Stability needs :math:`h\,\omega_{max} < 2\sqrt2` (:data:`bridgesim.solvers.stability.RK4_IMAGINARY_LIMIT`).
+The order (4) is tested in ``tests/models/test_vbi.py``.
 
 Glossary
 --------
@@ -70,12 +71,9 @@ __all__ = [
     "initial_vehicle_state",
     "run_batch",
     "run_history",
-    "coupled_rhs",
-    "rk4_stability_limit",
 ]
 
 #: |h omega| below which classical RK4 is stable for an undamped oscillator (2 sqrt 2)
-RK4_STABILITY = 2.0 * math.sqrt(2.0)
 
 
 class Modes(Protocol):
@@ -136,14 +134,6 @@ class VbiSystem:
             else:
                 vals = (np.asarray(f(xc + d)) - 2 * np.asarray(f(xc)) + np.asarray(f(xc - d))) / d**2
         return np.where(on[None, :], vals.reshape(len(self.modes.omega), -1), 0.0)
-
-
-def rk4_stability_limit(system: VbiSystem) -> float:
-    """Largest stable RK4 step [s]: 2 sqrt(2) over the highest bridge or vehicle frequency."""
-    w = float(np.max(system.modes.omega))
-    if system.vehicle.n_dof:
-        w = max(w, float(np.max(system.vehicle.natural_frequencies())))
-    return RK4_STABILITY / w
 
 
 @dataclass(frozen=True)
@@ -601,47 +591,3 @@ def run_history(system: VbiSystem, tables: PassageTables, grid: ProfileGrid, z0:
     stats = np.zeros(kw["phi_pts"].shape[1] + 4)
     _passage(s, realisation, **kw, record=True, h_y=h_y, h_dy=h_dy, h_f=h_f, stats=stats)
     return PassageHistory(tables.times(s), h_y, h_dy, h_f, stats)
-
-
-def coupled_rhs(system: VbiSystem, speed: float, approach: float, grid: ProfileGrid, realisation: int = 0):
-    """Plain-numpy right-hand side of (V1)-(V4) for ``scipy.integrate.solve_ivp``.
-
-    Plain-numpy right-hand side of (V1)-(V4) for ``scipy.integrate.solve_ivp`` (moving forces and
-    tyred axles; no moving masses), evaluating ``modes.shape`` at the wheels at every call.
-
-    Returns
-    -------
-    callable ``f(t, y) -> dy/dt`` with y = (q, qd, z, zd), t = 0 when the front axle is at -approach.
-    """
-    veh = system.vehicle
-    if np.any(veh.rigid_mass > 0):
-        raise ValueError("coupled_rhs does not handle moving masses")
-    omega = np.asarray(system.modes.omega, float)
-    zeta = np.asarray(system.modes.zeta, float) * np.ones_like(omega)
-    nm, nv = omega.size, veh.n_dof
-    minv = np.linalg.inv(veh.mass) if nv else np.zeros((0, 0))
-    w_st = system.static_loads
-    tyred = np.flatnonzero(veh.axle_dof >= 0)
-    d = veh.axle_dof[tyred]
-    sel = np.zeros((nv, veh.n_axles))
-    sel[d, tyred] = 1.0
-    unilateral = system.contact == "unilateral"
-
-    def f(t: float, y: NDArray) -> NDArray:
-        q, qd, z, zd = y[:nm], y[nm:2 * nm], y[2 * nm:2 * nm + nv], y[2 * nm + nv:]
-        x = -approach + speed * t - veh.axle_offset
-        phi = system.shapes(x, 0)
-        dphi = system.shapes(x, 1)
-        r, rp, _ = grid(x, realisation)
-        c = phi.T @ q + r
-        cd = phi.T @ qd + speed * (dphi.T @ q) + speed * rp
-        fd = np.zeros(veh.n_axles)
-        fd[tyred] = veh.tyre_stiffness[tyred] * (c[tyred] - z[d]) + veh.tyre_damping[tyred] * (cd[tyred] - zd[d])
-        if unilateral:
-            fd = np.maximum(fd, -w_st)
-        force = w_st + fd
-        qdd = -2 * zeta * omega * qd - omega**2 * q - phi @ force
-        zdd = minv @ (sel @ fd - veh.stiffness @ z - veh.damping @ zd) if nv else np.zeros(0)
-        return np.concatenate([qd, qdd, zd, zdd])
-
-    return f

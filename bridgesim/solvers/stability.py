@@ -14,6 +14,10 @@ from __future__ import annotations
 import cmath
 import math
 
+#: |h lambda| at which RK4's stability boundary crosses the imaginary axis, 2 sqrt 2 = 2.8284 (Hairer and Wanner,
+#: Sec. IV.2): the step limit of an undamped mode, h omega < 2 sqrt 2; the one constant of the explicit steppers
+RK4_IMAGINARY_LIMIT: float = 2.0 * math.sqrt(2.0)
+
 
 def rk4_amplification(z: complex) -> float:
     """``|R(z)|`` of the classical RK4 method, ``R(z) = sum_{k<=4} z^k / k!``.

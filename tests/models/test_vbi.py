@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import oracles
 import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))
@@ -135,7 +136,7 @@ def test_kernel_matches_converged_solve_ivp_on_a_continuous_beam():
     z0 = vbi.initial_vehicle_state(system, grid, 0.0)
     h = vbi.run_history(system, tab, grid, z0, np.array([10.0]))
     y0 = np.concatenate([np.zeros(8), z0[0], np.zeros(veh.n_dof)])
-    f = vbi.coupled_rhs(system, 25.0, 0.0, grid)
+    f = oracles.coupled_rhs(system, 25.0, 0.0, grid)
     sol = solve_ivp(f, (0.0, h.time[-1]), y0, t_eval=h.time, method="DOP853", rtol=1e-10, atol=1e-13,
                     max_step=0.01)
     phi_p = system.shapes(np.array([10.0]))[:, 0]

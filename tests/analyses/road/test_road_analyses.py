@@ -9,7 +9,8 @@ from bridgesim.analyses.road import VbiStudy, step_sizes, vbi_monte_carlo, vehic
 from bridgesim.loads.roughness import Iso8608
 from bridgesim.loads.vehicles import truck_2axle
 from bridgesim.models.beam import BeamParameters, beam_modes
-from bridgesim.models.vbi import RK4_STABILITY, VbiSystem
+from bridgesim.models.vbi import VbiSystem
+from bridgesim.solvers.stability import RK4_IMAGINARY_LIMIT
 
 
 def _study(**kw) -> VbiStudy:
@@ -38,5 +39,5 @@ def test_monte_carlo_daf_equals_the_passage_histories_of_the_same_road_and_speed
 def test_default_steps_stay_inside_the_rk4_stability_limit_and_resolve_the_road():
     study = _study()
     dt, adt = step_sizes(study.system, 30.0, 2.83)
-    assert dt * np.max(study.system.modes.omega) <= 1.0 < RK4_STABILITY
+    assert dt * np.max(study.system.modes.omega) <= 1.0 < RK4_IMAGINARY_LIMIT
     assert dt <= 1.0 / (10 * 30.0 * 2.83) + 1e-15 and adt <= 1.0 / (10 * 30.0 * 2.83) + 1e-15
