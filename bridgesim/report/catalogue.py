@@ -13,11 +13,6 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-#: reference kinds of issue 15
-KINDS = ("closed_form", "published", "independent", "monte_carlo")
-#: what bridgesim finds for a thesis figure
-FINDINGS = ("reproduced", "reproduced_corrected", "not_reproducible", "published_form")
-
 
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
