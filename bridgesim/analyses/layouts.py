@@ -793,7 +793,7 @@ def vehicle_passage(time: Variable, point: Variable, axle: Variable, dof: Variab
                     messages: Sequence[str] = ()) -> Result:
     """The ``vehicle_passage`` layout.
 
-    The ``vehicle_passage`` layout: deck series over (``time``, ``point``), tyre forces over
+    Deck series over (``time``, ``point``), tyre forces over
     (``time``, ``axle``) and vehicle coordinates over (``time``, ``dof``).
     """
     variables = {

@@ -1,6 +1,6 @@
 """Config schemas of road bridges.
 
-Config schemas of road bridges: the ``vehicle`` load (``load.kind: vehicle``) with its vehicle models,
+The ``vehicle`` load (``load.kind: vehicle``) with its vehicle models,
 convoy and road profile, and the analyses ``vehicle_passage`` and ``vbi_monte_carlo``.
 
 The bridge is ``model.kind: beam`` (:mod:`bridgesim.config.railway`).  All quantities are SI.

@@ -100,8 +100,7 @@ class ProfileGrid:
     def __call__(self, x: NDArray[np.float64], realisation: int | None = 0) -> tuple[NDArray, NDArray, NDArray]:
         """Cubic Hermite interpolation (r, r', r'') at ``x`` [m].
 
-        Cubic Hermite interpolation (r, r', r'') at ``x`` [m] (the interpolant the kernel uses),
-        of one realisation (shape of x) or of all (``None``: shape (n_realisations,) + x.shape).
+        The interpolant the kernel uses, of one realisation (shape of x) or of all (``None``: shape (n_realisations,) + x.shape).
         """
         s = (np.asarray(x, dtype=float) - self.x0) / self.dx
         i = np.clip(np.floor(s).astype(int), 0, self.z.shape[1] - 2)

@@ -1,6 +1,6 @@
 r"""Road vehicles for vehicle-bridge interaction (VBI).
 
-Road vehicles for vehicle-bridge interaction (VBI): moving force, moving mass, sprung mass,
+Moving force, moving mass, sprung mass,
 quarter car, half car, the truck presets and convoys.
 
 Every vehicle is reduced to one linear system in generalised coordinates :math:`z` (upward,

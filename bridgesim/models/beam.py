@@ -1,7 +1,6 @@
 r"""Linear Euler-Bernoulli beam by modal superposition: one simply supported span or a continuous beam.
 
-The beam rests on pinned supports at :math:`X_0 = 0 < X_1 < \dots < X_S`
-span
+The beam rests on pinned supports at :math:`X_0 = 0 < X_1 < \dots < X_S`; span
 :math:`j` has length :math:`L_j`, bending stiffness :math:`EI_j` and mass per
 length :math:`m_j`.  Its free vibration :math:`EI_j\,\phi'''' = \omega^2 m_j\,\phi`
 gives, with :math:`\beta_j^4 = \omega^2 m_j / EI_j` and the local coordinate
@@ -15,14 +14,16 @@ term exceeds its coefficient (no cancellation for high modes).  Pinned ends,
 zero deflection at every support, and continuity of slope and bending moment
 over the interior supports give :math:`4S` homogeneous equations
 :math:`\mathbf{M}(\omega)\,\mathbf{c} = 0` (the transfer / slope-deflection
-method)
-the natural frequencies are the roots of :math:`\det\mathbf{M}(\omega) = 0`.
+method); the natural frequencies are the roots of :math:`\det\mathbf{M}(\omega) = 0`.
 
 * One span: the closed form :math:`\phi_n = \sqrt{2/(mL)}\sin(n\pi x/L)`,
   :math:`\omega_n = (n\pi/L)^2\sqrt{EI/m}`.
 * Several spans: a Hermite-cubic finite-element model (numpy/scipy ``eigh``)
-  brackets each root, which is then refined on the exact determinant with
-  Brent's method to machine precision; the coefficients are its null vector.
+  estimates each root; the root is sought in its own window between the
+  midpoints of the neighbouring estimates, bracketed on both sides and refined
+  on the exact determinant with Brent's method to machine precision (or, where
+  the determinant touches zero without a sign change, by minimising the smallest
+  singular value of :math:`\mathbf{M}`); the coefficients are its null vector.
   For equal spans :math:`\omega = \lambda^2\sqrt{EI/(mL^4)}` with
   :math:`\lambda = \pi, 3.9266` (two spans) and :math:`\pi, 3.5564, 4.2975` (three).
 
@@ -97,8 +98,7 @@ def vbi_additional_damping(span: float) -> float:
 
     .. math:: \Delta\zeta\,[\%] = \frac{0.0187L - 0.00064L^2}{1 - 0.0441L - 0.0044L^2 + 0.000255L^3}
 
-    EN 1991-2 gives it for spans below 30 m
-    it is zero from 30 m on here.
+    EN 1991-2 gives it for spans below 30 m; it is zero from 30 m on here.
 
     Parameters
     ----------
@@ -137,18 +137,15 @@ class BeamParameters:
     mass_per_length
         m [kg/m], one value or one per span.
     damping
-        Modal damping ratio [1] of every mode
-        ``None``: the EN 1991-2 Table 6.6 lower bound of ``bridge_type``.
+        Modal damping ratio [1] of every mode; ``None``: the EN 1991-2 Table 6.6 lower bound of ``bridge_type``.
     bridge_type
         For the EN damping: ``steel_composite``, ``prestressed_concrete`` or ``reinforced_concrete``.
     vbi_damping
         Add the EN 1991-2 Eq. (6.13) allowance for vehicle-bridge interaction.
     modes
-        Number of modes
-        ``None``: every mode up to ``max_frequency``.
+        Number of modes; ``None``: every mode up to ``max_frequency``.
     max_frequency
-        Highest modal frequency kept [Hz]
-        ``None``: max(30 Hz, 1.5 f1, f3) (EN 1990 A2.4.4.2.1(4)).
+        Highest modal frequency kept [Hz]; ``None``: max(30 Hz, 1.5 f1, f3) (EN 1990 A2.4.4.2.1(4)).
     """
 
     spans: tuple[float, ...]
@@ -215,8 +212,7 @@ class BeamModes:
 
     Notes
     -----
-    ``shape(x)`` is :math:`\phi_n(x)` with :math:`\int m\phi_n^2 dx = 1`
-    it is zero off the beam.
+    ``shape(x)`` is :math:`\phi_n(x)` with :math:`\int m\phi_n^2 dx = 1`; it is zero off the beam.
     """
 
     omega: np.ndarray
@@ -544,8 +540,7 @@ def static_influence_line(params: BeamParameters | Any, point: float, x: np.ndar
     point
         Where the deflection is read [m].
     x
-        Force positions [m], any shape
-        zero off the beam.  ``None``: return the influence line as a callable.
+        Force positions [m], any shape; zero off the beam.  ``None``: return the influence line as a callable.
 
     Returns
     -------

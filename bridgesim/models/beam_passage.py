@@ -11,7 +11,7 @@ exponentials in time,
     f(t_0 + \tau) = \mathrm{Re}\big(F_c e^{i\beta v\tau}\big) + F_d e^{-\beta v\tau} + F_u e^{\beta v\tau},\quad
     F_c = \sum_k P_k (b - ia) e^{i\beta\xi_k},\ F_d = \sum_k P_k c\,e^{-\beta\xi_k},\ F_u = \sum_k P_k d\,e^{-\beta(L_j-\xi_k)}
 
-(:math:`\xi_k` at :math:`t_0`
+(:math:`\xi_k` at :math:`t_0`;
 every term is bounded by its coefficient).  For a
 simply supported span only the harmonic term is left.  The state
 :math:`z = (q, \dot q)` is advanced *exactly* over each step :math:`\tau \le \Delta t`:
@@ -25,7 +25,7 @@ with the roots :math:`r_{1,2} = -\zeta\omega \pm i\omega\sqrt{1-\zeta^2}` and
 :math:`E(r) = (e^{r\tau} - e^{s\tau})/(r - s) = \tau e^{s\tau}\,\mathrm{expm1}((r-s)\tau)/((r-s)\tau)`,
 evaluated without cancellation (also at resonance, :math:`s = r`).  Steps end at
 every output time :math:`i\Delta t` and at every axle event, so the only
-approximation is the output sampling itself
+approximation is the output sampling itself:
 the time step sets how finely the
 peak is sampled, never the accuracy of the response at the samples.
 
@@ -163,7 +163,7 @@ def passage(x, P, ev, v, omega, zeta, edges, beta, coeffs, group, phi_p, dt, n_s
     coeffs : (n_modes, S, 4)
         Mode shapes per span (see :mod:`bridgesim.models.beam`).
     group : (S,)
-        Rate group of each span (spans with equal beta share one group)
+        Rate group of each span (spans with equal beta share one group);
         ``group.max() + 1`` groups.
     phi_p : (n_modes, n_points)
         Mode shapes at the output points.
@@ -486,7 +486,7 @@ def sweep_maxima(modes, trains, speeds: np.ndarray, points: np.ndarray, dt: floa
     points
         Output positions [m], shape ``(n_points,)``.
     dt
-        Output time step [s] (sets the sampling of the peak
+        Output time step [s] (sets the sampling of the peak;
         the response itself is exact).
     tail
         Free vibration after the last axle leaves [s].

@@ -215,7 +215,7 @@ def passage_tables(system: VbiSystem, speeds: NDArray[np.float64], dt: float, ap
 def static_response(system: VbiSystem, tables: PassageTables, s: int, points: NDArray[np.float64]) -> NDArray[np.float64]:
     r"""Quasi-static deck displacement (upward) [m] at ``points``.
 
-    Quasi-static deck displacement (upward) [m] at ``points`` under the static axle loads moving at
+    Under the static axle loads moving at
     speed index s: :math:`u_{st}(x_p, t) = -\sum_n \phi_n(x_p) \sum_a W_a \phi_n(x_a)/\omega_n^2`,
     shape (n_steps[s] + 1, n_points), with the same modes as the dynamic solution.
     """
@@ -229,7 +229,7 @@ def static_response(system: VbiSystem, tables: PassageTables, s: int, points: ND
 def initial_vehicle_state(system: VbiSystem, grid: ProfileGrid, approach: float) -> NDArray[np.float64]:
     r"""Static equilibrium of the vehicle on the profile at its start [m].
 
-    Static equilibrium of the vehicle on the profile at its start [m], shape (n_realisations, n_dof):
+    Shape (n_realisations, n_dof):
     :math:`(K_v + \sum k_t e e^T) z_0 = \sum_a k_{t,a} e_a r(x_a(0))`, velocities zero.
     """
     veh = system.vehicle
@@ -302,7 +302,7 @@ def _passage(s, r, speeds, dt, approach, t_on, n_app, n_steps, phi, dphi, ddphi,
              record, h_y, h_dy, h_f, stats):  # pragma: no cover - compiled
     """One passage (speed index s, realisation r): approach, then the deck.
 
-    One passage (speed index s, realisation r): approach, then the deck; statistics in ``stats``:
+    Statistics in ``stats``:
     [max deflection at each point..., max F/W, min F/W, loss events, rms body acceleration].
     """
     nm = omega2.shape[0]

@@ -1,6 +1,6 @@
 """DAF statistics against speed as a band (layout ``daf_statistics``).
 
-DAF statistics against speed as a band (layout ``daf_statistics``): mean, mean +- std, 95th percentile,
+Mean, mean +- std, 95th percentile,
 minimum-maximum envelope at the stored deck point; with the contact-force ratio and ride comfort when stored.
 Speeds where a passage lost contact are marked, and a run whose messages say its results are not physical
 (a bilateral tyre that pulled on the road) carries that warning on the figure.

@@ -1,6 +1,6 @@
 """One vehicle passage (layout ``vehicle_passage``).
 
-One vehicle passage (layout ``vehicle_passage``): deflection (with the quasi-static one), deck
+Deflection (with the quasi-static one), deck
 acceleration, tyre contact forces (with the static axle loads) and the profile under each axle, the
 vehicle's bounce and axle coordinates [mm] and, on their own axis, its pitch angles [mrad], against time.
 A run whose messages say its results are not physical (a bilateral tyre that pulled) carries that warning.

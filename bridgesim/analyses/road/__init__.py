@@ -1,6 +1,6 @@
 """Road-bridge analyses.
 
-Road-bridge analyses: one vehicle passage with its time histories, and the DAF Monte Carlo over
+One vehicle passage with its time histories, and the DAF Monte Carlo over
 speeds x road-profile realisations (vehicle-bridge interaction, :mod:`bridgesim.models.vbi`).
 """
 

@@ -45,7 +45,7 @@ class VbiStudy:
     def max_spatial_frequency(self) -> float:
         """Highest spatial frequency of the profile [cycles/m].
 
-        Highest spatial frequency of the profile [cycles/m]: the ISO band's n_max, 2/length for a bump or
+        The ISO band's n_max, 2/length for a bump or
         ramp, the file's own Nyquist frequency 1/(2 dx_f) for a CSV profile (dx_f its sampling interval,
         whatever ``profile_spacing`` is), 0 for a smooth road.
         """
@@ -86,7 +86,7 @@ class VbiStudy:
     def tables(self, speeds: NDArray[np.float64]) -> PassageTables:
         """Mode-shape tables of every speed.
 
-        Mode-shape tables of every speed (:func:`bridgesim.models.vbi.passage_tables`): one deck step (that
+        Built by :func:`bridgesim.models.vbi.passage_tables`: one deck step (that
         of the fastest speed); the approach step of each speed its own (the road is crossed more slowly).
         """
         speeds = np.asarray(speeds, dtype=float)
