@@ -625,11 +625,8 @@ def _train_variables(trains: Sequence[Any], dims: tuple[str, ...]) -> dict[str, 
             "axle_count": Variable(dims, count, "1", "number of axles")}
 
 
-def envelope(r: Any, *, limit: float, track: str, governing: Mapping[str, Any], phi_prime: np.ndarray,
-             phi_double_prime: np.ndarray, maintenance: str, L_phi: float, n0: float, dynamic_required: str,
-             dt: float, modes: Any, messages: Sequence[str] = (), trains: Sequence[Any] = (),
-             spans: Sequence[float] = (), line_speed: float | None = None, line_speed_given: bool = True,
-             dynamic_reason: str = "") -> Result:
+def envelope(r: Any, a: Any, *, dt: float, modes: Any, messages: Sequence[str] = (), trains: Sequence[Any] = (),
+             spans: Sequence[float] = ()) -> Result:
     """The ``envelope`` layout: maxima over (``train``, ``speed``, ``point``) with the EN 1991-2 quantities.
 
     Variables: ``max_displacement`` [m] and ``max_acceleration`` [m s-2] over (train, speed, point);
@@ -643,61 +640,57 @@ def envelope(r: Any, *, limit: float, track: str, governing: Mapping[str, Any], 
     (``dynamic_analysis_verdict``: ``required``, ``not assessed`` or ``not required``, with
     ``dynamic_analysis_reason``; ``dynamic_analysis_required`` is 1, -1 or 0 for the same), the ``spans`` [m]
     and the ``line_speed`` V [m/s] the checks used (``line_speed_source``: ``given`` or ``top speed / 1.2``).
+    Every code quantity comes computed in ``a``; nothing of EN 1991-2 is evaluated here.
 
     Parameters
     ----------
     r : bridgesim.analyses.railway.envelope.SweepResult
         The sweep.
-    limit
-        Peak deck acceleration limit [m/s^2].
-    dynamic_required
-        The verdict of :func:`bridgesim.analyses.railway.en1991.dynamic_analysis_required`.
+    a : bridgesim.analyses.railway.assess.Assessment
+        Its EN 1991-2 assessment.
     trains : sequence of bridgesim.loads.train.Train
         The trains of ``r``, in order (for their length and axle count).
     """
-    from bridgesim.analyses.railway import en1991
-
     tp, tsp, tspp = ("train", "point"), ("train", "speed", "point"), ("speed",)
     mc, mvars = _mode_variables(modes)
     coords = {"train": _train_coord(r.trains), "speed": coord("speed", r.speeds, "m s-1", "train speed"),
               "point": coord("point", r.points, "m", "position from the left end"), "mode": mc}
-    r_factor = 0.5 if maintenance == "careful" else 1.0
+    gov = a.governing
     variables = {
         "max_displacement": Variable(tsp, r.max_displacement, "m", "largest |deflection|"),
         "max_acceleration": Variable(tsp, r.max_acceleration, "m s-2", "largest |deck acceleration|",
-                                     {"limit": limit, "track": track}),
+                                     {"limit": a.limit, "track": a.track}),
         "static_displacement": Variable(tp, r.static_displacement, "m", "largest static deflection under the same train"),
         "phi_dyn": Variable(tp, r.phi_dyn, "1", "phi'_dyn = max|y_dyn / y_stat| - 1 (EN 1991-2 Eq. (6.14))"),
         "speed_of_max_displacement": Variable(tp, r.speed_of_max("displacement"), "m s-1", "speed of the largest deflection"),
         "speed_of_max_acceleration": Variable(tp, r.speed_of_max("acceleration"), "m s-1", "speed of the largest acceleration"),
         **(_train_variables(trains, ("train",)) if trains else {}),
-        "annex_c_phi_prime": Variable(tspp, phi_prime, "1", "phi' of a real train (EN 1991-2 Annex C, Eq. (C.2)-(C.3))"),
-        "annex_c_phi_double_prime": Variable(tspp, phi_double_prime, "1", "phi'' of track irregularities (EN 1991-2 Eq. (C.4))"),
-        "annex_c_dynamic_factor": Variable(tspp, 1.0 + phi_prime + r_factor * phi_double_prime, "1",
-                                           f"1 + phi' + {r_factor:g} phi'' (EN 1991-2 Annex C, {maintenance} maintenance)"),
-        "acceleration_limit": _scalar(limit, f"peak deck acceleration limit, {track} (EN 1990 A2.4.4.2.1(4))", "m s-2"),
-        "peak_acceleration": _scalar(float(governing["acceleration"]), "largest deck acceleration of all trains and speeds",
-                                     "m s-2", train=str(governing["train"]), speed=float(governing["speed"])),
-        "acceleration_margin": _scalar(float(governing["margin"]), "limit minus the largest deck acceleration", "m s-2"),
-        "Phi_2": _scalar(en1991.phi_2(L_phi), "dynamic factor Phi_2 (EN 1991-2 Eq. (6.4))"),
-        "Phi_3": _scalar(en1991.phi_3(L_phi), "dynamic factor Phi_3 (EN 1991-2 Eq. (6.5))"),
+        "annex_c_phi_prime": Variable(tspp, a.phi_prime, "1", "phi' of a real train (EN 1991-2 Annex C, Eq. (C.2)-(C.3))"),
+        "annex_c_phi_double_prime": Variable(tspp, a.phi_double_prime, "1",
+                                             "phi'' of track irregularities (EN 1991-2 Eq. (C.4))"),
+        "annex_c_dynamic_factor": Variable(tspp, a.dynamic_factor, "1", f"1 + phi' + {a.maintenance_factor:g} phi'' "
+                                           f"(EN 1991-2 Annex C, {a.maintenance} maintenance)"),
+        "acceleration_limit": _scalar(a.limit, f"peak deck acceleration limit, {a.track} (EN 1990 A2.4.4.2.1(4))", "m s-2"),
+        "peak_acceleration": _scalar(float(gov["acceleration"]), "largest deck acceleration of all trains and speeds",
+                                     "m s-2", train=str(gov["train"]), speed=float(gov["speed"])),
+        "acceleration_margin": _scalar(float(gov["margin"]), "limit minus the largest deck acceleration", "m s-2"),
+        "Phi_2": _scalar(a.Phi_2, "dynamic factor Phi_2 (EN 1991-2 Eq. (6.4))"),
+        "Phi_3": _scalar(a.Phi_3, "dynamic factor Phi_3 (EN 1991-2 Eq. (6.5))"),
         **mvars,
     }
-    code = {en1991.REQUIRED: 1, en1991.NOT_REQUIRED: 0}.get(dynamic_required, -1)
+    code = {"required": 1, "not required": 0}.get(a.verdict, -1)
     attrs = {"method": "exact modal integration between axle events (bridgesim.models.beam_passage)",
-             "output_time_step": dt, "determinant_length": L_phi, "n0": n0,
-             "dynamic_analysis_required": code, "dynamic_analysis_verdict": str(dynamic_required),
-             "dynamic_analysis_reason": dynamic_reason, "track": track,
-             "governing_train": str(governing["train"]), "governing_speed": float(governing["speed"]),
-             "governing_point": float(governing["point"]), "governing_acceleration": float(governing["acceleration"]),
-             "governing_margin": float(governing["margin"])}
+             "output_time_step": dt, "determinant_length": a.L_phi, "n0": a.n0,
+             "dynamic_analysis_required": code, "dynamic_analysis_verdict": str(a.verdict),
+             "dynamic_analysis_reason": a.reason, "track": a.track,
+             "governing_train": str(gov["train"]), "governing_speed": float(gov["speed"]),
+             "governing_point": float(gov["point"]), "governing_acceleration": float(gov["acceleration"]),
+             "governing_margin": float(gov["margin"]),
+             "line_speed": float(a.line_speed), "line_speed_source": "given" if a.line_speed_given else "top speed / 1.2"}
     if trains:  # where each train comes from: a standard's table, a CSV file, an inline list
         attrs["train_source"] = "; ".join(dict.fromkeys(str(t.source) for t in trains if t.source))
     if spans:
         attrs["spans"] = np.asarray(spans, dtype=float)
-    if line_speed is not None:
-        attrs["line_speed"] = float(line_speed)
-        attrs["line_speed_source"] = "given" if line_speed_given else "top speed / 1.2"
     return _result(coords, variables, None, None, attrs, messages)
 
 

@@ -174,21 +174,11 @@ def train_passage(exp: "Experiment", progress: Progress) -> "Result":
                            peak=(peak, float(r.time[it]), float(r.points[ip])), messages=messages)
 
 
-def _line_speed(exp: "Experiment", speeds: np.ndarray) -> tuple[float, str]:
-    """The maximum line speed V [m/s] for the EN checks, and how it was obtained."""
-    a = exp.analysis
-    if a.line_speed is not None:
-        return float(a.line_speed), f"analysis.line_speed = {a.line_speed * 3.6:.1f} km/h"
-    V = float(np.max(speeds)) / 1.2
-    return V, (f"V = top speed / 1.2 = {V * 3.6:.1f} km/h, assumed because analysis.line_speed is not given "
-               "(give it for the EN 1991-2 checks of the line)")
-
-
 def speed_sweep(exp: "Experiment", progress: Progress) -> "Result":
     """Envelopes over (train, speed, point) with the EN 1991-2 checks and a verdict per train."""
     from bridgesim.analyses import layouts
-    from bridgesim.analyses.railway import en1991
-    from bridgesim.analyses.railway.envelope import annex_c_factors, default_speeds, verdicts
+    from bridgesim.analyses.railway.assess import assess
+    from bridgesim.analyses.railway.envelope import default_speeds
     from bridgesim.analyses.railway.envelope import speed_sweep as run
 
     a = exp.analysis
@@ -202,14 +192,8 @@ def speed_sweep(exp: "Experiment", progress: Progress) -> "Result":
     s = _sampling(exp, b)
     r = run(b, exp.model, trains, speeds, _points(exp, b), s)
     progress(1, 1, "speeds")
-    limit = en1991.acceleration_limit(a.track)
-    lines, gov = verdicts(r, limit, a.track)
-    L_phi = _l_phi(exp)
-    n0 = float(b.frequencies[0])
-    p1, p2 = annex_c_factors(r.speeds, L_phi, n0)
-    V, v_source = _line_speed(exp, r.speeds)
-    spans = exp.model.spans
-    verdict, why = en1991.dynamic_analysis_required(V, max(spans), n0, continuous=len(spans) > 1)
+    en = assess(r, spans=exp.model.spans, n0=float(b.frequencies[0]), L_phi=_l_phi(exp), track=a.track,
+                maintenance=a.track_maintenance, line_speed=a.line_speed)
     messages = [*_model_messages(exp, b)]
     if r.speeds.size == 1:
         why_one = ("analysis.speeds has num: 1" if a.speeds is not None else
@@ -217,19 +201,5 @@ def speed_sweep(exp: "Experiment", progress: Progress) -> "Result":
                    "EN 1991-2 6.4.6.2 starts the sweep")
         messages.append(f"one speed only, {r.speeds[0] * 3.6:.1f} km/h ({r.speeds[0]:.2f} m/s): {why_one}; this is no "
                         "sweep, a resonance at any other speed is not seen (give analysis.speeds for a range)")
-    messages += [*lines, f"dynamic analysis {verdict} (EN 1991-2 6.4.4): {why}; {v_source}"]
-    edge = r.peaks_at_top_speed()
-    if edge and r.speeds.size > 1:
-        messages.append(f"the peak acceleration of {', '.join(edge)} lies at the top speed {r.speeds[-1] * 3.6:.1f} km/h: "
-                        "a resonance may sit just above the swept range")
-    phi = r.phi_dyn
-    if np.any(np.isnan(phi)):
-        where = sorted({float(x) for x in r.points[np.isnan(phi).any(axis=0)]})
-        messages.append(f"phi'_dyn is undefined and stored as NaN at x = {', '.join(f'{x:g}' for x in where)} m: the "
-                        "static deflection there is 0 (a support); move analysis.points off the supports"
-                        + ("; every output point is on a support, where the deck does not move, so the verdicts above "
-                           "say nothing about the spans" if np.all(np.isnan(phi)) else ""))
-    return layouts.envelope(r, limit=limit, track=a.track, governing=gov, phi_prime=p1, phi_double_prime=p2,
-                            maintenance=a.track_maintenance, L_phi=L_phi, n0=n0, dynamic_required=verdict,
-                            dt=s.dt, modes=b, messages=messages, trains=trains, spans=spans, line_speed=V,
-                            line_speed_given=a.line_speed is not None, dynamic_reason=why)
+    return layouts.envelope(r, en, dt=s.dt, modes=b, messages=[*messages, *en.messages], trains=trains,
+                            spans=exp.model.spans)
