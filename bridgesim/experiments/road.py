@@ -102,9 +102,10 @@ def study(exp: Experiment):
     if ld.kind != "vehicle":
         raise ExperimentError("load.kind", "road analyses need load.kind: vehicle (with load.vehicle)")
     try:
-        modes = beam_modes(exp.model)
-    except ValueError as exc:
-        raise ExperimentError("model", str(exc)) from None
+        with np.errstate(all="ignore"):  # a failed root search is reported in one line, not as numpy warnings
+            modes = beam_modes(exp.model)
+    except ValueError as exc:  # BeamModesError names its key (model.spans)
+        raise ExperimentError(getattr(exc, "key", "model"), str(exc)) from None
     vehicles = [_vehicle(ld.vehicle, ld.gravity)] + [_vehicle(m.vehicle, ld.gravity) for m in ld.convoy]
     for i, v in enumerate(vehicles):
         _standing(v, "load.vehicle" if i == 0 else f"load.convoy.{i - 1}.vehicle", ld.gravity)

@@ -368,3 +368,13 @@ def test_the_readme_road_configs_give_physical_results():
     mc = run_analysis(validate(cfg))
     assert mc.variables["contact_losses"].data.sum() == 0 and not any("not physical" in m for m in mc.messages)
     assert np.all((mc.variables["daf_mean"].data > 1.0) & (mc.variables["daf_mean"].data < 1.25))
+
+
+def test_spans_too_disparate_for_the_modal_solution_name_model_spans_on_the_road_rows_too():
+    from bridgesim.config import apply_overrides, validate
+    from bridgesim.experiments import check
+
+    cfg = yaml.safe_load((ROOT / "configs" / "road_vbi.yaml").read_text())
+    data, _ = apply_overrides(cfg, ["model.spans=[0.01, 100.0]", "model.modes=4"])
+    (problem,) = check(validate(data))
+    assert problem[0] == "model.spans" and "too disparate" in problem[1]
