@@ -469,7 +469,11 @@ def validate(data: dict[str, Any], *, lines: dict[str, int] | None = None, sourc
         problems = []
         for err in exc.errors():
             at = getattr(err.get("ctx", {}).get("error"), "at", "")  # a KeyedValueError names its key in the section
-            key = _dotted(tuple(err["loc"]) + tuple(at.split(".") if at else ()), data)
+            loc = tuple(err["loc"]) + tuple(at.split(".") if at else ())
+            key = _dotted(loc, data)
+            if err.get("type") == "missing" and loc and not key.endswith(str(loc[-1])):
+                # a missing field named like its union tag (load.kind: vehicle needs load.vehicle) is a key, not a tag
+                key = f"{_dotted(loc[:-1], data)}.{loc[-1]}".lstrip(".")
             if err.get("type") == "union_tag_invalid":
                 key = f"{key}.kind" if key else "kind"
             from_set = any(key == k or key.startswith(k + ".") or k.startswith(key + ".") for k in override_keys) and key != ""

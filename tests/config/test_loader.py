@@ -100,3 +100,15 @@ def test_an_ignored_solver_of_a_wrong_kind_is_no_error(girder_config):
 def test_schema_lists_every_section():
     schema = Experiment.model_json_schema()
     assert {"model", "load", "analysis", "solver", "output", "name", "seed"} <= set(schema["properties"])
+
+
+def test_a_missing_field_named_like_its_union_tag_is_named_as_the_key(tmp_path):
+    """load.kind: vehicle needs load.vehicle; its absence was reported as 'load: required key is missing'."""
+    root = Path(__file__).resolve().parents[2]
+    text = (root / "configs" / "road_passage.yaml").read_text().replace("\n  vehicle:\n", "\n  vehicles:\n")
+    p = tmp_path / "c.yaml"
+    p.write_text(text)
+    with pytest.raises(ConfigError) as exc:
+        load(p)
+    keys = [q.key for q in exc.value.problems]
+    assert "load.vehicle" in keys and "load.vehicles" in keys
