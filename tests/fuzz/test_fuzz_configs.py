@@ -15,10 +15,10 @@ import subprocess
 import sys
 import time
 from pathlib import Path
-from typing import Any
 
 import pytest
 import yaml
+from fuzz._mutate import WEIRD, _expected, _parent, _paths
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
@@ -29,44 +29,6 @@ CONFIGS = sorted((Path(__file__).resolve().parents[2] / "configs").glob("*.yaml"
 BASES = {p.name: yaml.safe_load(p.read_text()) for p in CONFIGS}
 #: a hang detector, not a speed measurement: a mutated config must not take the loader anywhere near this
 HANG_S = 30.0
-
-WEIRD = st.one_of(
-    st.sampled_from([float("nan"), float("inf"), float("-inf"), 1e308, -1e308, 5e-324, 0.0, -0.0, -1.0, 1e30,
-                     10**30, -(10**30), 2**63, 2**64, -1, 0, 1, True, False, None, "", "x" * 300, "a\x00b",
-                     "caf\u00e9", "\u202e", [], {}, [1, 2], {"a": 1}, [[[]]], "1e5", ".inf", "nan"]),
-    st.floats(allow_nan=True, allow_infinity=True),
-    st.integers(min_value=-(2**70), max_value=2**70),
-    st.text(max_size=20),
-    st.lists(st.floats(allow_nan=True), max_size=4),
-)
-
-
-def _paths(node: Any, prefix: tuple = ()) -> list[tuple]:
-    """Every path to a value in a nested config (mapping keys and list indices)."""
-    out = [prefix] if prefix else []
-    if isinstance(node, dict):
-        for k, v in node.items():
-            out += _paths(v, (*prefix, k))
-    elif isinstance(node, list):
-        for i, v in enumerate(node):
-            out += _paths(v, (*prefix, i))
-    return out
-
-
-def _parent(data: Any, path: tuple) -> Any:
-    for p in path[:-1]:
-        data = data[p]
-    return data
-
-
-def _non_finite(value: Any) -> bool:
-    if isinstance(value, float):
-        return value != value or value in (float("inf"), float("-inf"))
-    if isinstance(value, dict):
-        return any(_non_finite(v) for v in value.values())
-    if isinstance(value, list):
-        return any(_non_finite(v) for v in value)
-    return False
 
 
 @st.composite
@@ -108,29 +70,6 @@ def structural(draw) -> tuple[str, int | None, bytes]:
             break
     text = yaml.safe_dump(data, sort_keys=False, allow_unicode=True)
     return name, _expected(data, unknown), text.encode("utf-8")
-
-
-def _resolves(data: Any, path: tuple) -> bool:
-    for p in path:
-        if isinstance(data, dict) and p in data:
-            data = data[p]
-        elif isinstance(data, list) and isinstance(p, int) and p < len(data):
-            data = data[p]
-        else:
-            return False
-    return True
-
-
-def _expected(data: Any, unknown: list[tuple]) -> int | None:
-    """2 when the final config must be refused: not a mapping, a required section missing, a non-finite number
-    (outside the free-form sweep block), or a key the schema does not have; None (either) otherwise."""
-    if not isinstance(data, dict) or "model" not in data or "analysis" not in data:
-        return 2
-    if _non_finite({k: v for k, v in data.items() if k != "sweep"}):
-        return 2
-    if any(_resolves(data, p) and "sweep" not in p for p in unknown):
-        return 2
-    return None
 
 
 def _alias_bomb(depth: int) -> str:
