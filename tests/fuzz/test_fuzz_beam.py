@@ -37,6 +37,7 @@ random seed (``BRIDGESIM_FUZZ_SEED`` fixes it).  ``BRIDGESIM_FUZZ_LOG=FILE`` app
 from __future__ import annotations
 
 import copy
+import hashlib
 import json
 import math
 import os
@@ -269,6 +270,37 @@ SCALES = [0.0, -1.0, 1e-12, 1e-6, 1e-3, 1e3, 1e6, 1e9, 1e30]
 INTS = [0, -1, 1, 200, 201, 10**6, 10**9, 2**63]
 
 
+#: the issue's degenerate and huge inputs, by (section, key) and by the load kind they belong to: values that make
+#: the work explode (modes, time samples, profile samples, paths) or the physics degenerate
+PHYSICS: dict[tuple[str, str], tuple[str, list]] = {
+    ("model", "spans"): ("any", [[1e-6], [1e9], [0.01, 100.0], [1e-3], [10.0] * 50, [1e-300]]),
+    ("model", "mass_per_length"): ("any", [1e-12, 1e12, 5e-324]),
+    ("model", "bending_stiffness"): ("any", [1e30, 1e-3, 1e300]),
+    ("model", "max_frequency"): ("any", [1e9, 1e-3, 1e5]),
+    ("model", "modes"): ("any", [200]),
+    ("model", "damping"): ("any", [0.999999, 0.0]),
+    ("load", "axles"): ("train", [[[0.0, 1e5], [1e9, 1e5]], [[0.0, 1e5]] * 2000, [[0.0, 1e300]], [[0.0, 5e-324]]]),
+    ("load", "speed"): ("any", [1e-9, 1e9, 5e-324]),
+    ("load", "approach"): ("vehicle", [1e7, 0.0, 1e4]),
+    ("load", "profile_spacing"): ("vehicle", [1e-6, 1e-4]),
+    ("load", "gravity"): ("vehicle", [1e-9, 1e9]),
+    ("analysis", "tail"): ("train", [1e6, 1e3]),
+    ("analysis", "time_step"): ("train", [1e-9, 1e3, 1e-6]),
+    ("analysis", "samples_per_period"): ("train", [10_000]),
+    ("analysis", "determinant_length"): ("train", [1e-9, 1e9]),
+    ("analysis", "line_speed"): ("train", [1e-11, 1e6, 1e3]),
+    ("analysis", "speed_step"): ("train", [1e-6, 1e-3]),
+    ("analysis", "dt"): ("vehicle", [1e-9, 10.0, 1e-6]),
+    ("analysis", "approach_dt"): ("vehicle", [1e-9, 10.0]),
+    ("analysis", "free_vibration"): ("vehicle", [1e6, 1e3]),
+    ("analysis", "realisations"): ("vehicle", [1_000_000, 10_000]),
+    ("analysis", "realisation"): ("vehicle", [10**9]),
+    ("analysis", "speeds"): ("any", [{"start": 1e-6, "stop": 1e-6, "num": 1}, {"start": 10.0, "stop": 50.0, "num": 10**6},
+                                     {"start": 1e6, "stop": 1e6, "num": 1}]),
+    ("analysis", "points"): ("any", [[0.0], [-1.0], [1e9], [5.0] * 1000]),
+}
+
+
 def _apply(data: dict, op: tuple) -> None:
     kind, path = op[0], op[1]
     parent = _parent(data, path)
@@ -287,7 +319,13 @@ def mutation(draw, data: dict) -> tuple[tuple, str, tuple | None]:
     path = draw(st.sampled_from(paths))
     value = _parent(data, path)[path[-1]]
     what = draw(st.sampled_from(["weird", "extreme", "extreme", "extreme", "nonfinite", "nonfinite", "delete",
-                                 "typo", "extra", "kind", "list"]))
+                                 "typo", "extra", "kind", "list", "physics", "physics"]))
+    if what == "physics" and isinstance(data.get("load"), dict):
+        load_kind = data["load"].get("kind")
+        keys = [k for k, (kind, _) in PHYSICS.items() if kind in ("any", load_kind) and isinstance(data.get(k[0]), dict)]
+        if keys:
+            key = draw(st.sampled_from(keys))
+            return ("set", key, draw(st.sampled_from(PHYSICS[key][1]))), "physics", None
     numeric = [p for p in paths if isinstance(_parent(data, p)[p[-1]], (int, float))
                and not isinstance(_parent(data, p)[p[-1]], bool)]
     if what == "extreme" and numeric:
@@ -595,9 +633,11 @@ def _keyed_lines(case: Case, cfg: Path, stderr: str) -> list[str]:
             problems.append(f"exit 2 with a line not of the form 'error: <config>[:line]: <key>: <message>': {ln[:300]}")
             continue
         keys.append(key)
-        if key in _SECTIONS and not _section_damaged(case, key):
-            problems.append(f"exit 2 names the section {key!r}, not the dotted key: {ln[:300]}")
-        elif not _KEY.match(key) or (("." not in key) and key not in _TOP_KEYS | _SECTIONS):
+        if key in _SECTIONS:  # a rule across keys may name the section, if its message names the keys
+            if not _section_damaged(case, key) and not re.search(rf"\b{key}\.[a-z_]+", ln.split(": ", 3)[-1]):
+                problems.append(f"exit 2 names the section {key!r}, not the dotted key: {ln[:300]}")
+        elif not _KEY.match(key) or ("." not in key and key not in _TOP_KEYS
+                                     and not any(_dotted(u) == key for u in case.unknown)):
             problems.append(f"exit 2 names no dotted key ({key!r}): {ln[:300]}")
     if case.key and keys and not any(_related(k, case.key) for k in keys):
         problems.append(f"exit 2 does not name {case.key}: {' | '.join(ln[:200] for ln in lines)}")
@@ -615,7 +655,8 @@ def _leftovers(root: Path) -> list[str]:
 
 def _common(a: Answer, allowed: tuple[int, ...]) -> list[str]:
     if a.hang:
-        return [f"hang: {a.exception}" + (f"; stderr: {a.stderr.strip()[-300:]}" if a.stderr.strip() else "")]
+        killed = "; SIGTERM not served within the grace period, killed" if a.code is None else ""
+        return [f"hang: {a.exception}{killed}" + (f"; stderr: {a.stderr.strip()[-300:]}" if a.stderr.strip() else "")]
     if a.crash:
         return [str(a.exception)]
     out = []
@@ -624,7 +665,7 @@ def _common(a: Answer, allowed: tuple[int, ...]) -> list[str]:
                    + a.traceback.strip().splitlines()[-1][:300])
     if "Traceback" in a.stdout or "Traceback" in a.stderr:
         out.append("a traceback was printed")
-    if a.code not in allowed:
+    if a.code not in allowed and not a.traceback:
         out.append(f"exit {a.code}: {a.stderr.strip()[-300:]}")
     return out
 
@@ -710,7 +751,8 @@ def judge(case: Case, folder: Path, worker: Worker) -> tuple[list[str], dict]:
                 and v.code == case.expect:  # a wrong validate is reported once, above
             detail = rec.get("error") or r.stderr.strip()[-300:]
             fails.append(f"run: expected exit {case.expect}, got {r.code}: {detail[:300]}")
-        fails += [f"run: {f}" for f in _leftovers(out)]
+        if not (r.hang and r.code is None):  # SIGKILLed by the harness: a stale lock is expected (taken over later)
+            fails += [f"run: {f}" for f in _leftovers(out)]
     rec["fails"] = fails
     return fails, rec
 
@@ -734,7 +776,7 @@ def _log(rec: dict) -> None:
 
 def _fuzz(strategy, n: int, tmp_path: Path, worker: Worker, *, derandomize: bool) -> None:
     """Run ``n`` cases of ``strategy`` (every case, whatever the others gave); fail at the end with a summary."""
-    counts = {"tried": 0, "handled": 0, "failed": 0}
+    counts = {"tried": 0, "handled": 0, "failed": 0, "drawn": 0}
     failures: list[tuple[Case, list[str]]] = []
     seen: set[str] = set()
     t0 = time.monotonic()
@@ -746,8 +788,12 @@ def _fuzz(strategy, n: int, tmp_path: Path, worker: Worker, *, derandomize: bool
                                      HealthCheck.data_too_large, HealthCheck.filter_too_much])
     @given(case=strategy)
     def one(case: Case) -> None:
-        ident = reproduction(case) + repr(sorted((k, hash(v)) for k, v in case.files.items()))
-        assume(ident not in seen)  # hypothesis draws near-duplicates; each case costs a run, so run it once
+        # hypothesis draws near-duplicates (the same kinds and mutations, other numbers); each case costs a run,
+        # so each shape (base, scenario, mutated keys, command; a damaged CSV's bytes) runs once
+        ident = (case.base, case.label, tuple(case.mutated), case.command,
+                 tuple(sorted((k, hashlib.sha1(v).hexdigest()) for k, v in case.files.items())) if case.family == "csv" else ())
+        counts["drawn"] += 1
+        assume(ident not in seen)
         seen.add(ident)
         i = counts["tried"]
         counts["tried"] += 1
@@ -760,7 +806,7 @@ def _fuzz(strategy, n: int, tmp_path: Path, worker: Worker, *, derandomize: bool
     (one if derandomize else seed(rng_seed)(one))()
     wall = time.monotonic() - t0
     summary = (f"{counts['tried']} tried, {counts['handled']} handled, {counts['failed']} failed in {wall:.0f} s "
-               f"(worker restarts {worker.restarts}{'' if derandomize else f', BRIDGESIM_FUZZ_SEED={rng_seed}'})")
+               f"({counts['drawn']} drawn, worker restarts {worker.restarts}{'' if derandomize else f', BRIDGESIM_FUZZ_SEED={rng_seed}'})")
     print(summary)
     _log({"summary": summary, **counts})
     assert not failures, summary + "\n" + "\n".join(
