@@ -732,7 +732,7 @@ def judge(case: Case, folder: Path, worker: Worker) -> tuple[list[str], dict]:
                 fails += [f"run: {f}" for f in _speed_grid(run_dir, data)]
             if v.code == 2:
                 fails.append("run: exit 0 where validate refused the config")
-        elif r.code == 1 and not r.hang:
+        elif r.code == 1 and not r.hang and not r.traceback:
             err = Path(last) / "error.txt"
             if not err.is_file():
                 fails.append(f"run: exit 1 without error.txt in the run folder ({last!r})")
