@@ -301,6 +301,10 @@ PHYSICS: dict[tuple[str, str], tuple[str, list]] = {
 }
 
 
+#: keys that may not be given together with the key (a physics mutation removes them)
+_EXCLUDES = {"max_frequency": ("modes",), "modes": ("max_frequency",), "line_speed": ("speeds",)}
+
+
 def _apply(data: dict, op: tuple) -> None:
     kind, path = op[0], op[1]
     parent = _parent(data, path)
@@ -313,19 +317,21 @@ def _apply(data: dict, op: tuple) -> None:
 
 
 @st.composite
-def mutation(draw, data: dict) -> tuple[tuple, str, tuple | None]:
-    """One mutation of ``data``: (op, what, unknown key path or None)."""
+def mutation(draw, data: dict) -> tuple:
+    """One mutation of ``data``: (op, what, unknown key path or None[, the key it is about])."""
     paths = [p for p in _paths(data) if p[0] != "name"]
     path = draw(st.sampled_from(paths))
     value = _parent(data, path)[path[-1]]
     what = draw(st.sampled_from(["weird", "extreme", "extreme", "extreme", "nonfinite", "nonfinite", "delete",
-                                 "typo", "extra", "kind", "list", "physics", "physics"]))
+                                 "typo", "extra", "kind", "list", "physics", "physics", "physics", "physics"]))
     if what == "physics" and isinstance(data.get("load"), dict):
         load_kind = data["load"].get("kind")
         keys = [k for k, (kind, _) in PHYSICS.items() if kind in ("any", load_kind) and isinstance(data.get(k[0]), dict)]
-        if keys:
+        if keys:  # the whole section is set, without the keys that exclude this one (modes / max_frequency)
             key = draw(st.sampled_from(keys))
-            return ("set", key, draw(st.sampled_from(PHYSICS[key][1]))), "physics", None
+            section = {k: v for k, v in data[key[0]].items() if k not in _EXCLUDES.get(key[1], ())}
+            section[key[1]] = draw(st.sampled_from(PHYSICS[key][1]))
+            return ("set", key[:1], section), "physics", None, _dotted(key)
     numeric = [p for p in paths if isinstance(_parent(data, p)[p[-1]], (int, float))
                and not isinstance(_parent(data, p)[p[-1]], bool)]
     if what == "extreme" and numeric:
@@ -571,10 +577,10 @@ def kinds_case(draw) -> Case:
         _apply(data, op)
     mutated, unknown, nonfinite = [], [], []
     for _ in range(draw(st.sampled_from([0, 1, 1, 1, 2, 2]))):
-        op, what, unk = draw(mutation(data))
+        op, what, unk, *where = draw(mutation(data))
         _apply(data, op)
         ops.append(op)
-        mutated.append(f"{what}@{_dotted(op[1])}")
+        mutated.append(f"{what}@{where[0] if where else _dotted(op[1])}")
         if unk:
             unknown.append(unk)
         if what == "nonfinite":
