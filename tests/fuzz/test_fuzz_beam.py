@@ -589,8 +589,8 @@ def kinds_case(draw) -> Case:
             break
     expect = 0 if not mutated else _expected(data, unknown)
     key = None
-    if _bad_loads(data):
-        expect, key = 2, "load.axles"
+    if _bad_loads(data):  # refused; and named, where it is the only mutation (another may be reported first)
+        expect, key = 2, "load.axles" if len(mutated) == 1 else None
     elif len(mutated) == 1 and nonfinite:
         key = nonfinite[0]
     command = draw(st.sampled_from(["run", "validate"]))
@@ -642,8 +642,9 @@ def _keyed_lines(case: Case, cfg: Path, stderr: str) -> list[str]:
         if key in _SECTIONS:  # a rule across keys may name the section, if its message names the keys
             if not _section_damaged(case, key) and not re.search(rf"\b{key}\.[a-z_]+", ln.split(": ", 3)[-1]):
                 problems.append(f"exit 2 names the section {key!r}, not the dotted key: {ln[:300]}")
-        elif not _KEY.match(key) or ("." not in key and key not in _TOP_KEYS
-                                     and not any(_dotted(u) == key for u in case.unknown)):
+        elif any(_dotted(u) == key for u in case.unknown):  # the unknown key the mutation added, as the user spelt it
+            pass
+        elif not _KEY.match(key) or ("." not in key and key not in _TOP_KEYS):
             problems.append(f"exit 2 names no dotted key ({key!r}): {ln[:300]}")
     if case.key and keys and not any(_related(k, case.key) for k in keys):
         problems.append(f"exit 2 does not name {case.key}: {' | '.join(ln[:200] for ln in lines)}")
