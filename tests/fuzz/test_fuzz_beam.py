@@ -772,6 +772,7 @@ def worker():
     w = Worker([str(p) for p in BASE_FILES.values()])
     yield w
     w.close()
+    w.log.unlink(missing_ok=True)  # what the worker printed (numba, warnings); kept only while it serves
 
 
 def _log(rec: dict) -> None:
