@@ -42,6 +42,12 @@ app = typer.Typer(
 
 SetOpt = Annotated[Optional[list[str]], typer.Option("--set", "-s", help="override a key: --set load.speed=0.3 (repeatable)")]
 OutOpt = Annotated[Optional[Path], typer.Option("--out", "-o", help="root folder for runs (default: output.dir of the config)")]
+MemOpt = Annotated[Optional[str], typer.Option(
+    "--max-memory", help="refuse a run whose estimated memory exceeds this: 4GiB, 500MB or bytes (default: half the "
+    "available memory; env BRIDGESIM_MAX_MEMORY)")]
+TimeOpt = Annotated[Optional[str], typer.Option(
+    "--max-time", help="refuse a run whose estimated compute time exceeds this: 90s, 30m, 2h, 1d or seconds "
+    "(default: 1h; env BRIDGESIM_MAX_TIME)")]
 
 
 def _err(msg: str) -> None:
@@ -52,6 +58,21 @@ def _bad_input(problems: list[str]) -> NoReturn:
     for p in problems:
         _err(f"error: {p}")
     raise typer.Exit(2)
+
+
+def _set_limits(max_memory: str | None, max_time: str | None) -> None:
+    """Put --max-memory / --max-time where the work check (and a sweep's workers) read them: the environment."""
+    from bridgesim.experiments.work_limits import ENV_MEMORY, ENV_TIME, parse_bytes, parse_seconds
+
+    for opt, text, parse, env in (("--max-memory", max_memory, parse_bytes, ENV_MEMORY),
+                                  ("--max-time", max_time, parse_seconds, ENV_TIME)):
+        if text is None:
+            continue
+        try:
+            parse(text)
+        except ValueError as exc:
+            _bad_input([f"{opt}: {exc}"])
+        os.environ[env] = text
 
 
 def _load(config: Path, overrides: list[str] | None, *, physics: bool = True):
@@ -92,8 +113,11 @@ def run(
     set_: SetOpt = None,
     out: OutOpt = None,
     force: Annotated[bool, typer.Option("--force", help="recompute even if a complete run with the same hash exists")] = False,
+    max_memory: MemOpt = None,
+    max_time: TimeOpt = None,
 ) -> None:
     """Run one experiment; prints the run directory as the last line."""
+    _set_limits(max_memory, max_time)
     exp = _load(config, set_, physics=False)
     from bridgesim.io.runs import OutputUnusable, RunLocked, is_complete
     from bridgesim.runner import execute, run_directory
@@ -139,8 +163,11 @@ def sweep(
     force: Annotated[bool, typer.Option("--force", help="recompute complete points")] = False,
     retry_failed: Annotated[bool, typer.Option("--retry-failed/--skip-failed", help="rerun points that failed before")] = True,
     fail_fast: Annotated[bool, typer.Option("--fail-fast", help="stop at the first failed point")] = False,
+    max_memory: MemOpt = None,
+    max_time: TimeOpt = None,
 ) -> None:
     """Run the cartesian product of --grid axes; prints the sweep directory as the last line."""
+    _set_limits(max_memory, max_time)
     from bridgesim.config import ConfigError
     from bridgesim.config.loader import apply_overrides, read_yaml
     from bridgesim.sweep import SweepLocked, plan, run_sweep
@@ -189,8 +216,11 @@ def sweep(
 def validate(
     config: Annotated[Path, typer.Argument(help="experiment YAML")],
     set_: SetOpt = None,
+    max_memory: MemOpt = None,
+    max_time: TimeOpt = None,
 ) -> None:
     """Validate a config; print it resolved, with the derived dimensionless parameters."""
+    _set_limits(max_memory, max_time)
     exp = _load(config, set_)
     from bridgesim.config import to_yaml
     from bridgesim.experiments import derived_parameters

@@ -7,7 +7,9 @@ the protocol
 * ``derived_parameters(exp) -> dict[str, Parameter]``: every dimensionless and
   physical parameter the run uses, for ``bridgesim validate`` and the metadata;
 * ``check(exp) -> list[tuple[str, str]]``: physics-level problems (dotted key,
-  message), empty when runnable; the dispatcher calls it once, before running;
+  message), empty when runnable; the dispatcher calls it once, before running,
+  after the work bounds of :mod:`bridgesim.experiments.work` (engineering ranges and
+  estimates of memory and time, checked before ``derived_parameters`` computes anything);
 * the analysis functions named by its rows, ``fn(exp, progress) -> Result``.
 
 Modules are imported lazily so that ``bridgesim --help`` stays fast.
@@ -70,9 +72,13 @@ def module_of(exp: "Experiment") -> ModuleType:
 def check(exp: "Experiment") -> list[tuple[str, str]]:
     """Problems that only the physics can see (dotted key, message); empty when runnable."""
     from bridgesim import registry
+    from bridgesim.experiments import work
 
     try:
         registry.for_experiment(exp)
+        bounds = work.check(exp)  # engineering ranges and work estimates, before any mode is computed
+        if bounds:
+            return bounds
         mod = module_of(exp)
         mod.derived_parameters(exp)
         problems = list(mod.check(exp))

@@ -1,0 +1,250 @@
+r"""Work bounds, checked at validation before anything heavy is allocated or any mode is computed (issue 26).
+
+Two checks run in :func:`bridgesim.experiments.check` before ``derived_parameters``:
+
+1. **Engineering range** (:data:`RANGES`).  A beam whose inputs lie outside what any bridge has (a span of a
+   micrometre, a mass of 1e-12 kg/m) is refused with the range named: its modes and samples would explode
+   while meaning nothing.  The ranges are generous on purpose, from a short footbridge or a laboratory beam to
+   the longest span built; see :data:`RANGES` and ``docs/work_bounds.md`` for each bound and why.
+2. **Work estimate.**  Every registry row with an estimator in :data:`ESTIMATORS` (keyed by
+   ``(model.kind, analysis.kind)``, the rows of :data:`bridgesim.registry.ROWS`) returns a :class:`Work`: the
+   effective values of the keys its cost depends on, their usual values, and a closed-form
+   ``cost(values) -> (bytes, seconds, counts)`` (modes, time samples, profile samples, speeds, paths).  When
+   the memory exceeds the memory limit or the time exceeds the time limit the run is refused with exit 2,
+   naming the key that makes it large (the one whose usual value would shrink the cost most), what the run
+   would cost, and the largest (or, for a step, the smallest) value of that key that fits.
+
+Limits (:func:`limits`): memory ``MEMORY_FRACTION`` (1/2) of the memory available now (``MemAvailable`` of
+``/proc/meminfo``, within a cgroup's ``memory.max``; else ``os.sysconf``), time :data:`DEFAULT_MAX_TIME`
+(1 h of estimated compute).  ``--max-memory`` / ``--max-time`` of ``bridgesim run``, ``validate`` and
+``sweep`` (or the variables ``BRIDGESIM_MAX_MEMORY`` / ``BRIDGESIM_MAX_TIME``) change them.  The time is
+estimated from rates measured on a 2-core AVX-512 Xeon and rounded up (optimistic), so a refused run would
+take at least about that long; the memory counts the arrays that scale with the keys, not the ~0.2 GiB of
+the interpreter and libraries.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+from bridgesim.experiments.work_limits import ENV_MEMORY, Limits, limits
+
+if TYPE_CHECKING:
+    from bridgesim.config import Experiment
+
+
+# --- engineering ranges ----------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Bound:
+    """An engineering range ``[lo, hi]`` of one beam key, with its units and the reason for each end."""
+
+    key: str
+    lo: float
+    hi: float
+    units: str
+    why: str
+
+
+#: Ranges of the ``model.kind: beam`` and train inputs (each value of a per-span list).  Spans: 0.5 m (a
+#: culvert, a laboratory beam) to 2500 m (the longest span built is 2023 m, Canakkale 2022).  Mass: 1 kg/m (a
+#: laboratory strip) to 1e6 kg/m (ten times a heavy multi-track concrete box, ~1e5 kg/m).  EI: 1e3 N m^2 (a
+#: laboratory bar) to 1e15 N m^2 (a hundred times the deepest box girders, ~1e13).  max_frequency: 2 kHz
+#: (Euler-Bernoulli modes of a bridge deck lose meaning long before: shear and rotary inertia; EN 1990
+#: asks for 30 Hz).  Train length (the last axle's position): 10 km (the longest freight trains run 3-7 km).
+RANGES: tuple[Bound, ...] = (
+    Bound("model.spans", 0.5, 2500.0, "m", "from a culvert or laboratory beam to beyond the longest span built (2023 m)"),
+    Bound("model.mass_per_length", 1.0, 1.0e6, "kg/m", "from a laboratory strip to ten times a heavy multi-track deck"),
+    Bound("model.bending_stiffness", 1.0e3, 1.0e15, "N m^2", "from a laboratory bar to a hundred times the stiffest deck"),
+    Bound("model.max_frequency", 0.0, 2000.0, "Hz", "beam modes of a deck mean nothing above ~2 kHz (EN 1990: 30 Hz)"),
+    Bound("load.axles", 0.0, 1.0e4, "m", "train length (last axle position): the longest freight trains run 3-7 km"),
+)
+
+
+def _values(exp: "Experiment", key: str) -> list[float] | None:
+    section, _, name = key.partition(".")
+    v = getattr(getattr(exp, section), name, None)
+    if v is None:
+        return None
+    if key == "load.axles":
+        return [max(a[0] for a in v)] if v else None
+    return [float(x) for x in v] if isinstance(v, (list, tuple)) else [float(v)]
+
+
+def range_problems(exp: "Experiment") -> list[tuple[str, str]]:
+    """Inputs of a beam outside :data:`RANGES` (dotted key, message); empty when every value is in range."""
+    if exp.model.kind != "beam":
+        return []
+    out = []
+    for b in RANGES:
+        vals = _values(exp, b.key) if b.key.split(".")[0] != "load" or exp.load.kind == "train" else None
+        for i, v in enumerate(vals or []):
+            if not b.lo <= v <= b.hi:
+                which = f" (value {i + 1})" if len(vals) > 1 else ""
+                what = f"a train length of {v:g} m" if b.key == "load.axles" else f"{v:g} {b.units}"
+                out.append((b.key, f"{what}{which} is out of the engineering range [{b.lo:g}, {b.hi:g}] {b.units} "
+                            f"({b.why})"))
+                break
+    return out
+
+
+# --- work estimates --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Work:
+    """The closed-form cost of one run, as a function of the keys it depends on.
+
+    Attributes
+    ----------
+    values : dict of str to float
+        Effective value of each key (a default resolved, e.g. the automatic ``analysis.time_step``).
+    usual : dict of str to float
+        The value each key takes when left at its default (or a typical one): the cost with one key put back
+        to it tells how much that key is to blame.
+    cost : callable
+        ``cost(values) -> (bytes, seconds, counts)``; ``counts`` (e.g. ``{"modes": 3, "time samples": 5e3}``)
+        are shown in the message.
+    units : dict of str to str
+        Units of the keys, for the message.
+    integer : frozenset of str
+        Keys that take integer values.
+    resolved : frozenset of str
+        Keys left out of the config, whose value is the resolved default.
+    """
+
+    values: dict[str, float]
+    usual: dict[str, float]
+    cost: Callable[[dict[str, float]], tuple[float, float, dict[str, float]]]
+    units: dict[str, str] = field(default_factory=dict)
+    integer: frozenset[str] = frozenset()
+    resolved: frozenset[str] = frozenset()
+
+
+def _fmt_bytes(b: float) -> str:
+    return f"{b / 2**30:.3g} GiB" if b >= 2**28 else f"{b / 2**20:.3g} MiB"
+
+
+def _fmt_time(s: float) -> str:
+    for unit, size in (("years", 3.15e7), ("days", 86400), ("h", 3600), ("min", 60)):
+        if s >= size:
+            return f"{s / size:.3g} {unit}"
+    return f"{s:.2g} s"
+
+
+def _fits(w: Work, key: str, lim: Limits) -> tuple[float | None, bool]:
+    """The value of ``key`` nearest its current one at which the cost fits both limits, the other keys kept.
+
+    Returns (value or None, decreasing): ``decreasing`` when the cost falls as the key grows (a step); the
+    value is found by bisection (geometric above a step, linear below a count or a length).
+    """
+    v0 = w.values[key]
+
+    def ok(v: float) -> bool:
+        nbytes, seconds, _ = w.cost({**w.values, key: v})
+        return nbytes <= lim.memory and seconds <= lim.time
+
+    def size(v: float) -> float:
+        nbytes, seconds, _ = w.cost({**w.values, key: v})
+        return nbytes / lim.memory + seconds / lim.time
+
+    probe = v0 * 2 if v0 > 0 else 1.0
+    if size(probe) < size(v0):
+        hi = probe
+        for _ in range(200):
+            if ok(hi):
+                break
+            hi *= 4
+        else:
+            return None, True
+        lo = v0
+        for _ in range(100):
+            mid = math.sqrt(lo * hi) if lo > 0 else 0.5 * hi
+            lo, hi = (lo, mid) if ok(mid) else (mid, hi)
+        return (float(math.ceil(hi)) if key in w.integer else hi), True
+    if not ok(0.0) and not (key in w.integer and ok(1.0)):
+        return None, False
+    lo, hi = 0.0, v0
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if ok(mid) else (lo, mid)
+    if key in w.integer:
+        lo = float(math.floor(lo))
+        if lo < 1 or not ok(lo):
+            return None, False
+    return lo, False
+
+
+def work_problems(w: Work, lim: Limits) -> list[tuple[str, str]]:
+    """The refusal of a :class:`Work` over ``lim`` (one (key, message)), or empty when it fits."""
+    nbytes, seconds, counts = w.cost(w.values)
+    over = [(i, amount, limit) for i, amount, limit in ((0, nbytes, lim.memory), (1, seconds, lim.time)) if amount > limit]
+    if not over:
+        return []
+    which, _, limit = max(over, key=lambda o: o[1] / o[2])
+    now_cost = (nbytes, seconds)[which]
+    blame = {k: now_cost / max(w.cost({**w.values, k: w.usual[k]})[which], 1e-300) for k in w.values if k in w.usual}
+    key = max(blame, key=lambda k: blame[k]) if blame else next(iter(w.values))
+    best, decreasing = _fits(w, key, lim)
+    what = ", ".join(f"{v:.3g} {k}" for k, v in counts.items())
+    limit_text = (f"the memory limit {_fmt_bytes(limit)} ({lim.memory_source})" if which == 0
+                  else f"the time limit {_fmt_time(limit)} ({lim.time_source})")
+    u = w.units.get(key, "")
+    now = f"{w.values[key]:.4g}{' ' + u if u else ''}"
+    if key in w.resolved:
+        now += " (its default)"
+    if best is None:
+        fix = f"no value of {key} alone fits: reduce the other inputs too or raise the limit"
+    else:
+        fix = f"use {key} {'>=' if decreasing else '<='} {best:.3g}{' ' + u if u else ''} or raise the limit"
+    return [(key, f"{now} makes this run too large: about {_fmt_bytes(nbytes)} of memory and "
+                  f"{_fmt_time(seconds)} of compute ({what}), above {limit_text}; {fix}")]
+
+
+def _estimators() -> dict[tuple[str, str], str]:
+    from bridgesim import registry
+
+    table = {(r.model, r.analysis): "bridgesim.experiments.work_thesis:integration" for r in registry.ROWS}
+    table.update({(r.model, r.analysis): "bridgesim.experiments.work_thesis:slab" for r in registry.ROWS if r.model == "slab"})
+    for analysis, fn in (("train_passage", "railway"), ("speed_sweep", "railway"), ("vehicle_passage", "road"),
+                         ("vbi_monte_carlo", "road")):
+        table["beam", analysis] = f"bridgesim.experiments.work_beam:{fn}"
+    return table
+
+
+#: estimator of each registry row: (model.kind, analysis.kind) -> "module:function" returning a Work (or None when
+#: the row allocates nothing that a key can make large, or its inputs are for its own check to refuse)
+ESTIMATORS: dict[tuple[str, str], str] = _estimators()
+
+
+def estimate(exp: "Experiment") -> Work | None:
+    """The :class:`Work` of ``exp`` from its row's estimator, or None (no estimator, or inputs it cannot read)."""
+    import importlib
+
+    target = ESTIMATORS.get((exp.model.kind, exp.analysis.kind))
+    if target is None:
+        return None
+    module, _, name = target.partition(":")
+    return getattr(importlib.import_module(module), name)(exp)
+
+
+def check(exp: "Experiment", lim: Limits | None = None) -> list[tuple[str, str]]:
+    """Engineering ranges, then the work estimate against the limits (dotted key, message); empty when it fits.
+
+    Cheap (closed forms, no mode is computed); runs before ``derived_parameters``.
+    """
+    problems = range_problems(exp)
+    if problems:
+        return problems
+    try:
+        lim = lim or limits()
+    except ValueError as exc:
+        return [("--max-memory" if os.environ.get(ENV_MEMORY) else "--max-time", str(exc))]
+    w = estimate(exp)
+    return work_problems(w, lim) if w is not None else []
+
