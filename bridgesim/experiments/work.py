@@ -66,6 +66,12 @@ RANGES: tuple[Bound, ...] = (
 )
 
 
+#: range of the first natural frequency f1 [Hz] of a beam (from model.spans, bending_stiffness, mass_per_length):
+#: a long suspension bridge's deck starts near 0.05 Hz, a short stiff culvert is below 100 Hz; outside
+#: [0.01, 2000] Hz the inputs are almost surely in the wrong units (EI in kN m^2, m in t/m)
+F1_RANGE = (0.01, 2000.0)
+
+
 def _values(exp: "Experiment", key: str) -> list[float] | None:
     section, _, name = key.partition(".")
     v = getattr(getattr(exp, section), name, None)
@@ -90,6 +96,17 @@ def range_problems(exp: "Experiment") -> list[tuple[str, str]]:
                 out.append((b.key, f"{what}{which} is out of the engineering range [{b.lo:g}, {b.hi:g}] {b.units} "
                             f"({b.why})"))
                 break
+    if not out:
+        from bridgesim.experiments.work_beam import _ladder, _spans
+
+        _, f1 = _spans(exp)
+        lo, hi = float(f1.min()), float(_ladder(f1, f1.size)[-1])  # f1 of the beam lies in [lo, hi] (work_beam)
+        if lo > F1_RANGE[1] or hi < F1_RANGE[0]:
+            bound = lo if lo > F1_RANGE[1] else hi
+            f = f"{bound:.3g} Hz" if f1.size == 1 else f"{'at least' if lo > F1_RANGE[1] else 'at most'} {bound:.3g} Hz"
+            out.append(("model.bending_stiffness", f"with model.spans and model.mass_per_length it gives a first natural "
+                        f"frequency f1 of {f}, out of the engineering range [{F1_RANGE[0]:g}, {F1_RANGE[1]:g}] Hz of a "
+                        "bridge; check the units (EI in N m^2, mass in kg/m, spans in m)"))
     return out
 
 
@@ -145,13 +162,15 @@ def _fits(w: Work, key: str, lim: Limits) -> tuple[float | None, bool]:
     """
     v0 = w.values[key]
 
-    def ok(v: float) -> bool:
-        nbytes, seconds, _ = w.cost({**w.values, key: v})
-        return nbytes <= lim.memory and seconds <= lim.time
-
     def size(v: float) -> float:
-        nbytes, seconds, _ = w.cost({**w.values, key: v})
-        return nbytes / lim.memory + seconds / lim.time
+        try:
+            nbytes, seconds, _ = w.cost({**w.values, key: v})
+        except (ArithmeticError, ValueError):  # e.g. a step of 0 or an empty grid: never fits
+            return math.inf
+        return max(nbytes / lim.memory, seconds / lim.time)
+
+    def ok(v: float) -> bool:
+        return size(v) <= 1.0
 
     probe = v0 * 2 if v0 > 0 else 1.0
     if size(probe) < size(v0):
@@ -167,9 +186,10 @@ def _fits(w: Work, key: str, lim: Limits) -> tuple[float | None, bool]:
             mid = math.sqrt(lo * hi) if lo > 0 else 0.5 * hi
             lo, hi = (lo, mid) if ok(mid) else (mid, hi)
         return (float(math.ceil(hi)) if key in w.integer else hi), True
-    if not ok(0.0) and not (key in w.integer and ok(1.0)):
+    floor = 1.0 if key in w.integer else 0.0
+    if not ok(floor):
         return None, False
-    lo, hi = 0.0, v0
+    lo, hi = floor, v0
     for _ in range(100):
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if ok(mid) else (lo, mid)
@@ -245,6 +265,9 @@ def check(exp: "Experiment", lim: Limits | None = None) -> list[tuple[str, str]]
         lim = lim or limits()
     except ValueError as exc:
         return [("--max-memory" if os.environ.get(ENV_MEMORY) else "--max-time", str(exc))]
-    w = estimate(exp)
-    return work_problems(w, lim) if w is not None else []
+    try:
+        w = estimate(exp)
+        return work_problems(w, lim) if w is not None else []
+    except (ArithmeticError, ValueError):  # inputs the closed forms cannot take: the row's own check names them
+        return []
 

@@ -67,11 +67,15 @@ def default_max_frequency(exp: "Experiment", f1: np.ndarray) -> float:
     return float(max(30.0, 1.5 * lad[f1.size - 1], lad[-1]))
 
 
-def mode_count(exp: "Experiment", f1: np.ndarray, fmax: float) -> tuple[float, float]:
-    """(modes, highest kept frequency [Hz]): exact for one span, an upper bound for a continuous beam."""
+def mode_count(v: dict[str, float], f1: np.ndarray, fdef: float) -> tuple[float, float]:
+    """(modes, highest kept frequency [Hz]) of ``v["model.modes"]`` or ``v["model.max_frequency"]`` (default ``fdef``).
+
+    Exact for one span, an upper bound for a continuous beam.
+    """
     S = f1.size
-    if exp.model.modes is not None:
-        n = int(exp.model.modes)
+    fmax = v.get("model.max_frequency", fdef)
+    if "model.modes" in v:
+        n = max(1, int(v["model.modes"]))
         return float(n), float(n * n * f1[0] if S == 1 else _ladder(f1, n + S - 1)[-1])
     n = max(1.0, float(np.sum(np.floor(np.sqrt(fmax / f1) * (1 + 1e-12)))))
     return n, float(n * n * f1[0]) if S == 1 else fmax
@@ -133,7 +137,9 @@ def railway(exp: "Experiment") -> Work | None:
     if m.modes is None:
         vals["model.max_frequency"] = float(m.max_frequency) if m.max_frequency is not None else fdef
         usual["model.max_frequency"] = fdef
-    n0, ftop0 = mode_count(exp, f1, vals.get("model.max_frequency", fdef))
+    else:
+        vals["model.modes"], usual["model.modes"] = float(m.modes), min(float(m.modes), 10.0)
+    n0, ftop0 = mode_count(vals, f1, fdef)
     if a.time_step is not None:
         vals["analysis.time_step"], usual["analysis.time_step"] = float(a.time_step), 1.0 / (20 * ftop0)
     else:
@@ -149,7 +155,7 @@ def railway(exp: "Experiment") -> Work | None:
         vals["analysis.line_speed"], usual["analysis.line_speed"] = float(a.line_speed), min(float(a.line_speed), 100.0)
 
     def cost(v: dict[str, float]) -> tuple[float, float, dict[str, float]]:
-        n, f_top = mode_count(exp, f1, v.get("model.max_frequency", fdef))
+        n, f_top = mode_count(v, f1, fdef)
         dt = v["analysis.time_step"] if "analysis.time_step" in v else 1.0 / (v["analysis.samples_per_period"] * f_top)
         tail = v["analysis.tail"]
         fe_b, fe_s = _fe_cost(f1, n, f_top)
@@ -177,7 +183,7 @@ def railway(exp: "Experiment") -> Work | None:
 
     return Work(vals, usual, cost, units={"model.max_frequency": "Hz", "analysis.time_step": "s", "analysis.tail": "s",
                                           "load.speed": "m/s", "analysis.speed_step": "m/s", "analysis.line_speed": "m/s"},
-                integer=frozenset({"analysis.samples_per_period", "analysis.speeds.num"}),
+                integer=frozenset({"analysis.samples_per_period", "analysis.speeds.num", "model.modes"}),
                 resolved=frozenset(k for k, given in (("model.max_frequency", m.max_frequency), ("analysis.tail", a.tail))
                                    if given is None))
 
@@ -232,6 +238,8 @@ def road(exp: "Experiment") -> Work | None:
     if exp.model.modes is None:
         vals["model.max_frequency"] = float(exp.model.max_frequency) if exp.model.max_frequency is not None else fdef
         usual["model.max_frequency"] = fdef
+    else:
+        vals["model.modes"], usual["model.modes"] = float(exp.model.modes), min(float(exp.model.modes), 10.0)
     if mc:
         vals["analysis.realisations"], usual["analysis.realisations"] = float(a.realisations), 100.0
         vals["analysis.speeds.num"], usual["analysis.speeds.num"] = float(a.speeds.num), min(float(a.speeds.num), 13.0)
@@ -255,11 +263,11 @@ def road(exp: "Experiment") -> Work | None:
                 v.get("analysis.approach_dt", lim if math.isfinite(lim) else 0.05))
 
     auto = {k: x for k, x in vals.items() if k not in ("analysis.dt", "analysis.approach_dt")}
-    dt0, adt0 = steps(auto, mode_count(exp, f1, fdef)[1], v_hi if mc else float(ld.speed))
+    dt0, adt0 = steps(auto, mode_count(auto, f1, fdef)[1], v_hi if mc else float(ld.speed))
     usual.update({"analysis.dt": dt0, "analysis.approach_dt": adt0})
 
     def cost(v: dict[str, float]) -> tuple[float, float, dict[str, float]]:
-        n, f_top = mode_count(exp, f1, v.get("model.max_frequency", fdef))
+        n, f_top = mode_count(v, f1, fdef)
         dx, approach, free = v["load.profile_spacing"], v["load.approach"], v["analysis.free_vibration"]
         lo, hi = (v_lo, v_hi) if mc else (v["load.speed"],) * 2
         n_v = v["analysis.speeds.num"] if mc else 1.0
@@ -287,5 +295,5 @@ def road(exp: "Experiment") -> Work | None:
     return Work(vals, usual, cost, units={"load.approach": "m", "load.profile_spacing": "m", "analysis.free_vibration": "s",
                                           "model.max_frequency": "Hz", "load.speed": "m/s", "analysis.dt": "s",
                                           "analysis.approach_dt": "s"},
-                integer=frozenset({"analysis.realisations", "analysis.speeds.num"}),
+                integer=frozenset({"analysis.realisations", "analysis.speeds.num", "model.modes"}),
                 resolved=frozenset({"model.max_frequency"} if exp.model.max_frequency is None else ()))
