@@ -200,6 +200,14 @@ def _fits(w: Work, key: str, lim: Limits) -> tuple[float | None, bool]:
     return lo, False
 
 
+def _round3(v: float, up: bool) -> float:
+    """``v`` to 3 significant digits, rounded up or down (so that the printed value still fits)."""
+    if v <= 0 or not math.isfinite(v):
+        return v
+    q = 10.0 ** (math.floor(math.log10(v)) - 2)
+    return (math.ceil(v / q - 1e-9) if up else math.floor(v / q + 1e-9)) * q
+
+
 def work_problems(w: Work, lim: Limits) -> list[tuple[str, str]]:
     """The refusal of a :class:`Work` over ``lim`` (one (key, message)), or empty when it fits."""
     nbytes, seconds, counts = w.cost(w.values)
@@ -221,7 +229,7 @@ def work_problems(w: Work, lim: Limits) -> list[tuple[str, str]]:
     if best is None:
         fix = f"no value of {key} alone fits: reduce the other inputs too or raise the limit"
     else:
-        fix = f"use {key} {'>=' if decreasing else '<='} {best:.3g}{' ' + u if u else ''} or raise the limit"
+        fix = f"use {key} {'>=' if decreasing else '<='} {_round3(best, decreasing):.3g}{' ' + u if u else ''} or raise the limit"
     return [(key, f"{now} makes this run too large: about {_fmt_bytes(nbytes)} of memory and "
                   f"{_fmt_time(seconds)} of compute ({what}), above {limit_text}; {fix}")]
 
