@@ -149,17 +149,17 @@ def test_the_mode_count_of_a_simply_supported_span_is_sqrt_fmax_over_f1(fmax):
     assert n == beam_modes(exp.model).n_modes
 
 
-@pytest.mark.parametrize("spans", [[20.0, 27.0], [15.0, 25.0, 18.0]])
+@pytest.mark.parametrize("spans", [[20.0, 20.0], [20.0, 27.0], [15.0, 25.0, 15.0], [30.0, 40.0, 40.0, 30.0]])
 def test_the_mode_count_of_a_continuous_beam_is_bounded_by_its_spans(spans):
-    from bridgesim.models.beam import beam_modes
+    from bridgesim.models.beam import BeamParameters, _fe_frequencies
 
     exp = load(RAIL, [f"model.spans={spans}", "model.max_frequency=120.0"])
     w = work.estimate(exp)
     n = w.cost(w.values)[2]["modes"]
-    try:
-        actual = beam_modes(exp.model).n_modes
-    except RuntimeError as exc:  # the even-multiplicity bracketing of issue 26, another workstream
-        pytest.skip(str(exc))
+    L, EI, m = BeamParameters.from_section(exp.model).per_span()
+    # a fine Hermite FE model (conforming: its frequencies are upper bounds, 120 elements per span, 12 or more per half-wave here)
+    f = _fe_frequencies(L, EI, m, int(n) + 5, np.full(L.size, 120)) / (2 * math.pi)
+    actual = int(np.sum(f <= 120.0))
     assert actual <= n <= actual + len(spans) - 1
 
 
