@@ -122,6 +122,25 @@ def readme_with_table(text: str) -> str:
     return text[: start + len(README_START)] + "\n" + readme_block() + text[end:]
 
 
+def work_bounds() -> str:
+    """The config reference's paragraph on the work bounds, from the ranges of :mod:`bridgesim.experiments.work`."""
+    from bridgesim.experiments import work, work_limits
+
+    def one(b) -> str:
+        name = f"`{b.key}`" + (" (train length)" if b.key == "load.axles" else "")
+        return f"{name} {b.lo:g}-{b.hi:g} {b.units}" if b.lo > 0 else f"{name} at most {b.hi:g} {b.units}"
+
+    ranges = "; ".join(one(b) for b in work.RANGES)
+    return ("Validation (`validate`, `run`, `sweep`) refuses with exit 2, before any mode is computed, a beam outside the "
+            f"engineering ranges ({ranges}; first natural frequency {work.F1_RANGE[0]:g}-{work.F1_RANGE[1]:g} Hz) and "
+            "any run whose closed-form estimate of memory or compute time exceeds the limits: "
+            f"{work_limits.MEMORY_FRACTION:g} of the available memory and {work_limits.DEFAULT_MAX_TIME / 3600:g} h, "
+            "changed with `--max-memory` (`4GiB`, bytes) and `--max-time` (`30m`, `2h`, `1d`) or the variables "
+            f"`{work_limits.ENV_MEMORY}` and `{work_limits.ENV_TIME}`. The message names the key that makes the run "
+            "large, what it would cost and the largest value of that key that fits. Ranges, estimates and rates: "
+            "[work_bounds.md](work_bounds.md).")
+
+
 def reference() -> str:
     """The config reference as Markdown: the registry table, then every key of the schema."""
     head = [
@@ -137,6 +156,10 @@ def reference() -> str:
         "`layout` is the stored result layout (the run's `layout` attribute, which selects the plotter).",
         "",
         *registry_table().splitlines(),
+        "",
+        "## Work bounds",
+        "",
+        work_bounds(),
         "",
         "## Keys",
         "",

@@ -117,3 +117,29 @@ def slab(exp: "Experiment") -> Work | None:
 
     return Work(vals, usual, cost, integer=frozenset({"analysis.realisations", "analysis.time.num"}),
                 resolved=frozenset({"analysis.step"} if a.step is None else ()))
+
+
+def moving_force(exp: "Experiment") -> Work | None:
+    r"""Steps of the girder's multi-mode moving force: per speed parameter :math:`(\pi/\alpha + 4\pi)/\Delta t`.
+
+    :math:`\Delta t = 2\pi/(\omega_{max}\,n_{spp})` with :math:`\omega_{max} \le N^2` (in units of
+    :math:`\omega_1`; rotary inertia only lowers it); the modal samples of every step are kept (8 B per mode);
+    5e-9 s per mode-step.
+    """
+    a, n_modes = exp.analysis, float(exp.model.modes)
+    r = a.speed_parameter
+    lo, hi = min(r.start, r.stop), max(r.start, r.stop)
+    if lo <= 0:
+        return None  # the row's own check refuses a speed parameter <= 0
+    vals = {"analysis.steps_per_period": float(a.steps_per_period), "analysis.speed_parameter.num": float(r.num)}
+    usual = {"analysis.steps_per_period": 60.0, "analysis.speed_parameter.num": min(float(r.num), 50.0)}
+
+    def cost(v: dict[str, float]) -> tuple[float, float, dict[str, float]]:
+        dt = 2 * math.pi / n_modes**2 / v["analysis.steps_per_period"]
+        num = v["analysis.speed_parameter.num"]
+        longest = (math.pi / lo + 4 * math.pi) / dt
+        mean_inv = math.log(hi / lo) / (hi - lo) if hi > lo else 1 / hi
+        steps = num * (math.pi * mean_inv + 4 * math.pi) / dt
+        return 16.0 * longest * n_modes, 5e-9 * steps * n_modes, {"steps": longest, "speeds": num, "modes": n_modes}
+
+    return Work(vals, usual, cost, integer=frozenset(vals))

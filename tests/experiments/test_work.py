@@ -69,6 +69,8 @@ REPRODUCTIONS = [
     (CONFIGS / "cable_stayed.yaml", "analysis.theta0.num=1000000", "analysis.theta0.num"),
     (CONFIGS / "slab.yaml", "analysis.step=1.0e-9", "analysis.step"),
     (CONFIGS / "pasternak.yaml", "solver.dt=1.0e-7", "solver.dt"),
+    (ROOT / "verification" / "configs" / "girder_moving_force.yaml", "analysis.steps_per_period=100000000",
+     "analysis.steps_per_period"),
 ]
 
 
