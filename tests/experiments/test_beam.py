@@ -291,16 +291,22 @@ def test_modes_that_cannot_be_found_name_model_spans_in_one_line_without_numpy_w
         raise RuntimeError("continuous beam: mode 1 could not be bracketed near beta = 0 1/m")
 
     monkeypatch.setattr(beam, "beam_modes", fails)
-    exp = _exp({"kind": "speed_sweep", "line_speed": 80.0}, model={**MODEL, "spans": [0.01, 100.0], "modes": 7})
+    # spans inside the engineering range (bridgesim.experiments.work), so that the modes are sought
+    exp = _exp({"kind": "speed_sweep", "line_speed": 80.0}, model={**MODEL, "spans": [0.5, 100.0], "modes": 7})
     (problem,) = check(exp)
     assert problem[0] == "model.spans" and "could not be bracketed" in problem[1]
     assert not [w for w in recwarn if issubclass(w.category, RuntimeWarning)]
 
 
 def test_spans_too_disparate_for_the_modal_solution_are_refused_naming_model_spans():
+    from bridgesim.models.beam import BeamModesError, BeamParameters, beam_modes
+
     exp = _exp({"kind": "speed_sweep", "line_speed": 80.0}, model={**MODEL, "spans": [0.01, 100.0], "modes": 4})
-    (problem,) = check(exp)
-    assert problem[0] == "model.spans" and "too disparate" in problem[1]
+    (problem,) = check(exp)  # a 1 cm span is out of the engineering range, refused before the modes are sought
+    assert problem[0] == "model.spans" and "engineering range" in problem[1]
+    with pytest.raises(BeamModesError, match="too disparate") as info:  # the modal solution names the key too
+        beam_modes(BeamParameters(spans=(0.01, 100.0), bending_stiffness=4.053e10, mass_per_length=25000.0, modes=4))
+    assert info.value.key == "model.spans"
 
 
 def test_two_equal_spans_with_twelve_modes_validate():
