@@ -235,6 +235,10 @@ def validate(
     typer.echo("# derived parameters")
     for k, p in derived_parameters(exp).items():
         typer.echo(f"#   {k:22s} = {p.value:<14.6g} [{p.units}]  {p.long_name}")
+    from bridgesim.experiments.work import summary
+
+    if line := summary(exp):
+        typer.echo(f"# {line}")
     typer.echo(f"# run directory: {run_directory(exp)}")
 
 

@@ -14,24 +14,23 @@ Two checks run in :func:`bridgesim.experiments.check` before ``derived_parameter
    naming the key that makes it large (the one whose usual value would shrink the cost most), what the run
    would cost, and the largest (or, for a step, the smallest) value of that key that fits.
 
-Limits (:func:`limits`): memory ``MEMORY_FRACTION`` (1/2) of the memory available now (``MemAvailable`` of
-``/proc/meminfo``, within a cgroup's ``memory.max``; else ``os.sysconf``), time :data:`DEFAULT_MAX_TIME`
-(1 h of estimated compute).  ``--max-memory`` / ``--max-time`` of ``bridgesim run``, ``validate`` and
-``sweep`` (or the variables ``BRIDGESIM_MAX_MEMORY`` / ``BRIDGESIM_MAX_TIME``) change them.  The time is
-estimated from rates measured on a 2-core AVX-512 Xeon and rounded up (optimistic), so a refused run would
-take at least about that long; the memory counts the arrays that scale with the keys, not the ~0.2 GiB of
-the interpreter and libraries.
+Limits (:func:`bridgesim.experiments.work_limits.limits`): memory ``MEMORY_FRACTION`` (1/2) of the memory
+available now, time ``DEFAULT_MAX_TIME`` (1 h of estimated compute); ``--max-memory`` / ``--max-time`` of
+``bridgesim run``, ``validate`` and ``sweep`` (or the variables ``BRIDGESIM_MAX_MEMORY`` /
+``BRIDGESIM_MAX_TIME``) change them.  The time comes from rates measured on a 2-core AVX-512 Xeon, taken on
+the fast side, so that a refused run would take at least about that long; the memory counts the arrays that
+scale with the keys, not the ~0.2 GiB of the interpreter and libraries.  The estimators and their rates:
+:mod:`bridgesim.experiments.work_beam` (the beam rows) and :mod:`bridgesim.experiments.work_thesis`.
 """
 
 from __future__ import annotations
 
 import math
-import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from bridgesim.experiments.work_limits import ENV_MEMORY, Limits, limits
+from bridgesim.experiments.work_limits import LimitError, Limits, limits
 
 if TYPE_CHECKING:
     from bridgesim.config import Experiment
@@ -262,6 +261,21 @@ def estimate(exp: "Experiment") -> Work | None:
     return getattr(importlib.import_module(module), name)(exp)
 
 
+def summary(exp: "Experiment") -> str | None:
+    """One line of the estimate for ``bridgesim validate`` (memory, time, counts, limits), or None without one."""
+    try:
+        w = estimate(exp)
+        if w is None:
+            return None
+        nbytes, seconds, counts = w.cost(w.values)
+        lim = limits()
+    except (ArithmeticError, ValueError):
+        return None
+    what = ", ".join(f"{v:.3g} {k}" for k, v in counts.items())
+    return (f"work estimate: about {_fmt_bytes(nbytes)} and {_fmt_time(seconds)} of compute ({what}); limits "
+            f"{_fmt_bytes(lim.memory)} and {_fmt_time(lim.time)}")
+
+
 def check(exp: "Experiment", lim: Limits | None = None) -> list[tuple[str, str]]:
     """Engineering ranges, then the work estimate against the limits (dotted key, message); empty when it fits.
 
@@ -272,8 +286,8 @@ def check(exp: "Experiment", lim: Limits | None = None) -> list[tuple[str, str]]
         return problems
     try:
         lim = lim or limits()
-    except ValueError as exc:
-        return [("--max-memory" if os.environ.get(ENV_MEMORY) else "--max-time", str(exc))]
+    except LimitError as exc:
+        return [(exc.key, str(exc))]
     try:
         w = estimate(exp)
         return work_problems(w, lim) if w is not None else []

@@ -95,6 +95,14 @@ class Limits:
     time_source: str
 
 
+class LimitError(ValueError):
+    """A limit variable that holds no valid size or duration; ``key`` is the variable's name."""
+
+    def __init__(self, key: str, message: str):
+        self.key = key
+        super().__init__(message)
+
+
 def limits() -> Limits:
     """The limits in force: the environment's, else 1/2 of the available memory and :data:`DEFAULT_MAX_TIME`.
 
@@ -102,16 +110,17 @@ def limits() -> Limits:
 
     Raises
     ------
-    ValueError
+    LimitError
         If a variable holds no valid size or duration.
     """
     mem, tim = os.environ.get(ENV_MEMORY), os.environ.get(ENV_TIME)
-    if mem:
-        m, ms = parse_bytes(mem), "--max-memory"
-    else:
-        m, ms = MEMORY_FRACTION * available_memory(), "half the available memory; --max-memory to change it"
-    if tim:
-        t, ts = parse_seconds(tim), "--max-time"
-    else:
-        t, ts = DEFAULT_MAX_TIME, "the default; --max-time to change it"
+    try:
+        m, ms = (parse_bytes(mem), "--max-memory") if mem else (
+            MEMORY_FRACTION * available_memory(), "half the available memory; --max-memory to change it")
+    except ValueError as exc:
+        raise LimitError(ENV_MEMORY, str(exc)) from None
+    try:
+        t, ts = (parse_seconds(tim), "--max-time") if tim else (DEFAULT_MAX_TIME, "the default; --max-time to change it")
+    except ValueError as exc:
+        raise LimitError(ENV_TIME, str(exc)) from None
     return Limits(m, t, ms, ts)

@@ -259,3 +259,13 @@ def test_the_default_memory_limit_is_half_the_available_memory(monkeypatch):
     lim = limits()
     assert 0 < lim.memory <= 0.5 * available_memory() * 1.05 + 2**30  # memory moves between the two reads
     assert lim.time == 3600.0 and "half the available memory" in lim.memory_source
+
+
+def test_validate_prints_the_estimate_and_a_bad_limit_variable_is_named(tmp_path):
+    r, _ = _cli("validate", str(RAIL))
+    assert r.returncode == 0 and re.search(r"# work estimate: about [0-9.]+ MiB and .* \(3 modes, .*\); limits 4 GiB and 1 h",
+                                           r.stdout), r.stdout
+    env = {**ENV, "BRIDGESIM_MAX_TIME": "soon"}
+    r = subprocess.run([sys.executable, "-m", "bridgesim", "validate", str(RAIL)], capture_output=True, text=True,
+                       timeout=60, env=env, cwd=ROOT)
+    assert r.returncode == 2 and ": BRIDGESIM_MAX_TIME: 'soon' is not a duration" in r.stderr
