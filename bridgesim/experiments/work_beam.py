@@ -20,7 +20,10 @@ Rates, measured on a 2-core AVX-512 Xeon and taken on the fast side, so that the
 bound (a refused run would take at least about that long; measured runs took 1-4 times the estimate):
 
 * exact railway step :math:`2.5\times10^{-8} + 3\times10^{-9} N` s in a sweep (2 threads; measured 5.9e-8 s
-  at N = 3 modes), :math:`3\times10^{-8} + 8\times10^{-9} N` s in a passage (one thread);
+  at N = 3 modes), :math:`3\times10^{-8} + 8\times10^{-9} N` s in a passage (one thread); each axle event
+  (an axle crossing a support) :math:`N (10^{-8} + 5\times10^{-9} n_{deck})` s, :math:`n_{deck}` the axles on
+  the deck at once (the modal forces restart from them), so that the axle count of a custom train
+  (``load.axles`` / ``load.csv``) is a key of the cost;
 * road RK4 step :math:`2\times10^{-8}(N + n_v) n_a` s on the deck (measured 2.4e-8 s per unit) and
   :math:`2\times10^{-8}(n_v + 4) n_a` s on the approach (:math:`n_v` vehicle coordinates, :math:`n_a` axles);
 * ISO 8608 profile synthesis :math:`4\times10^{-9} n_{fft}\log_2 n_{fft}` s per realisation.
@@ -125,7 +128,9 @@ def railway(exp: "Experiment") -> Work | None:
     L, f1 = _spans(exp)
     length, S = float(L.sum()), L.size
     lens = np.array([float(t.positions[-1]) for t in trains])
-    axles = float(sum(t.n_axles for t in trains))
+    counts_of = np.array([float(t.n_axles) for t in trains])
+    # the custom train (load.axles or load.csv, last in the list): its axle count is a key of the cost
+    custom = "load.csv" if ld.csv is not None else "load.axles" if ld.axles is not None else None
     coach = sorted({t.coach_length for t in trains if t.coach_length})
     npt = len(a.points) if a.points is not None else S
     passage = a.kind == "train_passage"
@@ -154,8 +159,16 @@ def railway(exp: "Experiment") -> Work | None:
         vals["analysis.speed_step"], usual["analysis.speed_step"] = float(a.speed_step), 10 / 3.6
         vals["analysis.line_speed"], usual["analysis.line_speed"] = float(a.line_speed), min(float(a.line_speed), 100.0)
 
+    if custom is not None:
+        vals[custom], usual[custom] = counts_of[-1], min(counts_of[-1], 64.0)
+
     def cost(v: dict[str, float]) -> tuple[float, float, dict[str, float]]:
         n, f_top = mode_count(v, f1, fdef)
+        ax = counts_of.copy()
+        if custom is not None:
+            ax[-1] = v[custom]
+        axles = float(ax.sum())
+        on_deck = ax * np.minimum(1.0, length / np.maximum(lens, 1e-9))  # axles on the deck at once, per train
         dt = v["analysis.time_step"] if "analysis.time_step" in v else 1.0 / (v["analysis.samples_per_period"] * f_top)
         tail = v["analysis.tail"]
         fe_b, fe_s = _fe_cost(f1, n, f_top)
@@ -173,17 +186,21 @@ def railway(exp: "Experiment") -> Work | None:
             grid = (float(lens.max()) + length) / (float(L.min()) / 100.0)  # static maxima: the train moved in L/100
             nbytes = 48.0 * n_t * n_v * npt + 24.0 * grid
             step = 2.5e-8 + 3e-9 * n
-            fe_s += axles * 100.0 * length / float(L.min()) * npt * 2e-8
-        nbytes += fe_b + 8.0 * n * (6 * S + 2 * npt)
-        seconds = samples * step + axles * (S + 1) * n_v * n * 1e-8 + fe_s
-        counts = {"modes": n, "time samples": samples / (n_t * n_v)}
+            fe_s += axles * npt * (100.0 * length / float(L.min()) * 2e-8 + 1e-5)  # static maxima, a Python loop
+        nbytes += fe_b + 8.0 * n * (6 * S + 2 * npt) + 64.0 * axles * (S + 1)
+        # each axle event (an axle crossing a support) restarts the modal forces of the axles on the deck
+        events = float(np.sum(ax * (S + 1) * n * (1e-8 + 5e-9 * on_deck))) * n_v
+        seconds = samples * step + events + fe_s
+        counts = {"modes": n, "time samples": samples / (n_t * n_v), "axles": axles}
         if not passage:
             counts.update({"trains": n_t, "speeds": n_v})
         return nbytes, seconds, counts
 
     return Work(vals, usual, cost, units={"model.max_frequency": "Hz", "analysis.time_step": "s", "analysis.tail": "s",
-                                          "load.speed": "m/s", "analysis.speed_step": "m/s", "analysis.line_speed": "m/s"},
-                integer=frozenset({"analysis.samples_per_period", "analysis.speeds.num", "model.modes"}),
+                                          "load.speed": "m/s", "analysis.speed_step": "m/s", "analysis.line_speed": "m/s",
+                                          "load.csv": "axles", "load.axles": "axles"},
+                integer=frozenset({"analysis.samples_per_period", "analysis.speeds.num", "model.modes", "load.csv",
+                                   "load.axles"}),
                 resolved=frozenset(k for k, given in (("model.max_frequency", m.max_frequency), ("analysis.tail", a.tail))
                                    if given is None))
 
