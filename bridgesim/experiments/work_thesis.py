@@ -8,8 +8,9 @@ analysis Omega), for ``solver.paths`` paths (1 for rk4), at every value of the s
 rounded up so that the time is a lower bound: 5e-9 s per path-step for rk4/srk4 (the SIMD engine runs
 1.6e8 path-steps/s), 2.5e-7 s for the fractional solvers (FFT-blocked memory; 4e5 steps/s measured for one
 path).  Memory: 16 B per stored step and path of a ``time_history`` (every ``analysis.output_every``-th),
-64 B per step and path of a fractional full memory (``solver.memory_length`` steps with short memory,
-measured 45 B), 64 B per basin cell.
+40 B per step and path of a fractional full memory, a basin's cells being integrated together as paths
+(``solver.memory_length`` steps with short memory; measured 31-45 B: fig29a 1.98 GB, fig33a 1.5 GB), 64 B
+per basin cell.  Measured runs took 1-4 times the estimated time (fig29a 54 s for 15 s, fig33a 47 s for 12 s).
 
 Slab.  The traffic Monte Carlo (``traffic_monte_carlo``, and ``moments`` with ``simulate: true``) steps
 ``max(analysis.time) / analysis.step`` (default 1e-3) for ``analysis.realisations`` realisations over the
@@ -84,10 +85,10 @@ def integration(exp: "Experiment") -> Work | None:
         paths = v["solver.paths"]
         points = math.prod(v[k] for k in grid)
         nbytes = 16.0 * steps / v["analysis.output_every"] * paths if history else 0.0
+        cells = points if "analysis.theta0.num" in v else 1.0  # a basin integrates its cells together
         if fractional:
-            nbytes += 64.0 * (min(steps, s.memory_length) if short else steps) * paths
-        if "analysis.theta0.num" in v:
-            nbytes += 64.0 * points
+            nbytes += 40.0 * (min(steps, s.memory_length) if short else steps) * paths * cells
+        nbytes += 64.0 * cells
         seconds = steps * paths * points * (2.5e-7 if fractional else 5e-9)
         return nbytes, seconds, {"steps": steps, "paths": paths, "grid points": points}
 

@@ -126,6 +126,8 @@ def test_a_sweep_with_one_point_too_large_is_refused_before_anything_runs(tmp_pa
 
 
 def test_every_example_config_fits_the_default_limits():
+    if limits().memory < 3 * 2**30:  # fig29a's basin needs 2.3 GiB by the estimate (1.98 GB measured)
+        pytest.skip("less than 6 GiB of memory available: the largest thesis basins do not fit half of it")
     paths = sorted([*CONFIGS.glob("*.yaml"), *CONFIGS.glob("*/*.yaml"), *(ROOT / "verification" / "configs").glob("*.yaml")])
     assert len(paths) > 80
     for p in paths:
