@@ -15,7 +15,8 @@ per basin cell.  Measured runs took 1-4 times the estimated time (fig29a 54 s fo
 Slab.  The traffic Monte Carlo (``traffic_monte_carlo``, and ``moments`` with ``simulate: true``) steps
 ``max(analysis.time) / analysis.step`` (default 1e-3) for ``analysis.realisations`` realisations over the
 ``model.modes.n`` x ``model.modes.m`` modes, holding at least one realisation's random numbers (16 B per
-vehicle and step) and every realisation's samples (8 B per time); 1e-8 s per mode-step.
+vehicle and step) and every realisation's samples (8 B per time); 1e-8 s per mode-step.  ``survival``
+simulates ``analysis.realisations`` first passages over ``max(2000, 4 time.num)`` steps.
 """
 
 from __future__ import annotations
@@ -100,7 +101,9 @@ def integration(exp: "Experiment") -> Work | None:
 def slab(exp: "Experiment") -> Work | None:
     """Steps, realisations and samples of the slab's traffic Monte Carlo (None when nothing is simulated)."""
     a = exp.analysis
-    if a.kind == "survival" or (a.kind == "moments" and not a.simulate):
+    if a.kind == "survival":
+        return _survival(exp)
+    if a.kind == "moments" and not a.simulate:
         return None
     modes = getattr(exp.model, "modes", None)
     n_modes = float(modes.n * modes.m) if modes is not None else 1.0
@@ -118,6 +121,25 @@ def slab(exp: "Experiment") -> Work | None:
 
     return Work(vals, usual, cost, integer=frozenset({"analysis.realisations", "analysis.time.num"}),
                 resolved=frozenset({"analysis.step"} if a.step is None else ()))
+
+
+def _survival(exp: "Experiment") -> Work | None:
+    """The first-passage simulation of ``survival``: ``max(2000, 4 time.num)`` steps of ``realisations`` paths.
+
+    Vectorised over the paths: about 80 B per path (ten arrays) and 2e-8 s per path-step.
+    """
+    a = exp.analysis
+    if a.realisations <= 0:
+        return None
+    vals = {"analysis.realisations": float(a.realisations), "analysis.time.num": float(a.time.num)}
+    usual = {"analysis.realisations": min(float(a.realisations), 20000.0), "analysis.time.num": min(float(a.time.num), 121.0)}
+
+    def cost(v: dict[str, float]) -> tuple[float, float, dict[str, float]]:
+        steps = max(2000.0, 4.0 * v["analysis.time.num"])
+        return 80.0 * v["analysis.realisations"] + 8.0 * steps, 2e-8 * steps * v["analysis.realisations"], {
+            "steps": steps, "realisations": v["analysis.realisations"]}
+
+    return Work(vals, usual, cost, integer=frozenset(vals))
 
 
 def moving_force(exp: "Experiment") -> Work | None:
