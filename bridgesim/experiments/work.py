@@ -239,9 +239,9 @@ def _estimators() -> dict[tuple[str, str], str]:
     table = {(r.model, r.analysis): "bridgesim.experiments.work_thesis:integration" for r in registry.ROWS}
     table.update({(r.model, r.analysis): "bridgesim.experiments.work_thesis:slab" for r in registry.ROWS if r.model == "slab"})
     table["girder", "moving_force"] = "bridgesim.experiments.work_thesis:moving_force"
-    for analysis, fn in (("train_passage", "railway"), ("speed_sweep", "railway"), ("vehicle_passage", "road"),
-                         ("vbi_monte_carlo", "road")):
-        table["beam", analysis] = f"bridgesim.experiments.work_beam:{fn}"
+    for analysis, target in (("train_passage", "work_beam:railway"), ("speed_sweep", "work_beam:railway"),
+                             ("vehicle_passage", "work_road:road"), ("vbi_monte_carlo", "work_road:road")):
+        table["beam", analysis] = f"bridgesim.experiments.{target}"
     return table
 
 

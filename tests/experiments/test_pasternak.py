@@ -245,7 +245,8 @@ FR = {"kind": "frequency_response", "Omega": {"start": 0.9, "stop": 1.1, "num": 
         ({"kind": "frequency_response"}, {}, "analysis.Omega"),
         ({"kind": "time_history"}, {}, "analysis.Omega"),
         (FR, {"load": {"kind": "moving_loads", "count": 2, "spacing": 1.0, "P0": 0.01}}, "load.spacing"),
-        ({"kind": "basin", "Omega": 1.0}, {"model_": {"kind": "pasternak", "physical": TABLE_V,
+        ({"kind": "basin", "Omega": 1.0, "theta0": {"start": -1.0, "stop": 1.0, "num": 11},  # 101 x 101 cells need 11 GiB
+          "y0": {"start": -1.0, "stop": 1.0, "num": 11}}, {"model_": {"kind": "pasternak", "physical": TABLE_V,
                                                       "dimensionless": {"alpha": 0.5, "beta": 0.2}}}, "model.dimensionless.beta"),
         ({"kind": "force_response", "axis": "eta"}, {}, "analysis.values"),
         ({"kind": "force_response", "alpha": [0.5], "count": [2]}, {}, "analysis.count"),
