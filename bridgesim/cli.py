@@ -187,6 +187,9 @@ def sweep(
     except ConfigError as exc:
         _bad_input([str(p) for p in exc.problems])
     points, axes, directory = swept.points, swept.axes, swept.directory
+    from bridgesim.experiments.work_limits import freeze
+
+    freeze()  # the workers re-check each point against the limits it was planned with
 
     def report(p, rec) -> None:
         vals = ", ".join(f"{k}={v}" for k, v in p.values.items())

@@ -124,3 +124,14 @@ def limits() -> Limits:
     except ValueError as exc:
         raise LimitError(ENV_TIME, str(exc)) from None
     return Limits(m, t, ms, ts)
+
+
+def freeze() -> None:
+    """Put the limits in force into the environment, so that a sweep's workers hold each point to the same ones.
+
+    The memory available changes while the workers run (they use it); a point checked at planning must not be
+    refused in a worker because its siblings hold memory.  Variables already set are kept.
+    """
+    lim = limits()
+    os.environ.setdefault(ENV_MEMORY, repr(float(lim.memory)))
+    os.environ.setdefault(ENV_TIME, repr(float(lim.time)))

@@ -271,3 +271,15 @@ def test_validate_prints_the_estimate_and_a_bad_limit_variable_is_named(tmp_path
     r = subprocess.run([sys.executable, "-m", "bridgesim", "validate", str(RAIL)], capture_output=True, text=True,
                        timeout=60, env=env, cwd=ROOT)
     assert r.returncode == 2 and ": BRIDGESIM_MAX_TIME: 'soon' is not a duration" in r.stderr
+
+
+def test_freeze_hands_the_planned_limits_to_the_workers(monkeypatch):
+    from bridgesim.experiments.work_limits import freeze
+
+    monkeypatch.delenv("BRIDGESIM_MAX_MEMORY", raising=False)
+    monkeypatch.setenv("BRIDGESIM_MAX_TIME", "2h")
+    freeze()
+    assert parse_bytes(os.environ["BRIDGESIM_MAX_MEMORY"]) > 0  # the available memory now, as bytes
+    assert os.environ["BRIDGESIM_MAX_TIME"] == "2h"  # a limit already given is kept
+    assert limits().time == 7200.0
+    monkeypatch.delenv("BRIDGESIM_MAX_MEMORY")
