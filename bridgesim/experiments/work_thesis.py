@@ -14,8 +14,9 @@ per basin cell.  Measured runs took 1-4 times the estimated time (fig29a 54 s fo
 
 Slab.  The traffic Monte Carlo (``traffic_monte_carlo``, and ``moments`` with ``simulate: true``) steps
 ``max(analysis.time) / analysis.step`` (default 1e-3) for ``analysis.realisations`` realisations over the
-``model.modes.n`` x ``model.modes.m`` modes, holding at least one realisation's random numbers (16 B per
-vehicle and step) and every realisation's samples (8 B per time); 1e-8 s per mode-step.  ``survival``
+``model.modes.n`` x ``model.modes.m`` modes, holding at least one realisation's deflection history (8 B per
+step) and every realisation's samples (8 B per time); 1e-8 s per mode-step (the compiled kernel: 400
+realisations x 3e4 steps x 6 modes in 1.2-1.7 s).  ``survival``
 simulates ``analysis.realisations`` first passages over ``max(2000, 4 time.num)`` steps.
 """
 
@@ -116,7 +117,7 @@ def slab(exp: "Experiment") -> Work | None:
     def cost(v: dict[str, float]) -> tuple[float, float, dict[str, float]]:
         steps = max(1.0, t_end / v["analysis.step"])
         reals = v["analysis.realisations"]
-        nbytes = 16.0 * (steps + 1) + 8.0 * reals * v["analysis.time.num"] * 2
+        nbytes = 8.0 * (steps + 1) + 8.0 * reals * v["analysis.time.num"] * 2
         return nbytes, reals * steps * n_modes * 1e-8, {"steps": steps, "realisations": reals, "modes": n_modes}
 
     return Work(vals, usual, cost, integer=frozenset({"analysis.realisations", "analysis.time.num"}),
