@@ -375,6 +375,6 @@ def test_spans_too_disparate_for_the_modal_solution_name_model_spans_on_the_road
     from bridgesim.experiments import check
 
     cfg = yaml.safe_load((ROOT / "configs" / "road_vbi.yaml").read_text())
-    data, _ = apply_overrides(cfg, ["model.spans=[0.01, 100.0]", "model.modes=4"])
+    data, _ = apply_overrides(cfg, ["model.spans=[0.5, 500.0]", "model.modes=4"])  # in range, ratio 1:1000
     (problem,) = check(validate(data))
     assert problem[0] == "model.spans" and "too disparate" in problem[1]
