@@ -190,8 +190,7 @@ def speed_sweep(exp: "Experiment", progress: Progress) -> "Result":
         lengths = sorted({t.coach_length for t in trains if t.coach_length})
         speeds = default_speeds(a.line_speed, a.speed_step, b.frequencies, lengths, a.refine)
     s = _sampling(exp, b)
-    r = run(b, exp.model, trains, speeds, _points(exp, b), s)
-    progress(1, 1, "speeds")
+    r = run(b, exp.model, trains, speeds, _points(exp, b), s, lambda done, total: progress(done, total, "speeds"))
     en = assess(r, spans=exp.model.spans, n0=float(b.frequencies[0]), L_phi=_l_phi(exp), track=a.track,
                 maintenance=a.track_maintenance, line_speed=a.line_speed)
     messages = [*_model_messages(exp, b)]

@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import cmath
 import math
+from collections.abc import Callable
 
 import numpy as np
 from numba import njit, prange
@@ -471,9 +472,13 @@ def _modal_arrays(modes, points):
             np.ascontiguousarray(modes.shape(pts)))
 
 
-def sweep_maxima(modes, trains, speeds: np.ndarray, points: np.ndarray, dt: float, tail: float
+def sweep_maxima(modes, trains, speeds: np.ndarray, points: np.ndarray, dt: float, tail: float,
+                 progress: Callable[[int, int], None] | None = None, block: int | None = None
                  ) -> tuple[np.ndarray, np.ndarray]:
-    """Largest |deflection| and |acceleration| for every train, speed and point, in one parallel batch.
+    """Largest |deflection| and |acceleration| for every train, speed and point, in parallel batches.
+
+    The speeds are run in blocks (each a parallel batch over its trains and speeds), so that a signal is served
+    and progress reported between blocks; every passage is independent, so the blocks change no bit.
 
     Parameters
     ----------
@@ -490,6 +495,10 @@ def sweep_maxima(modes, trains, speeds: np.ndarray, points: np.ndarray, dt: floa
         the response itself is exact).
     tail
         Free vibration after the last axle leaves [s].
+    progress
+        ``progress(done, total)`` in speeds, after each block.
+    block
+        Speeds per block; default: enough for about 256 passages (a few tens of ms).
 
     Returns
     -------
@@ -506,8 +515,14 @@ def sweep_maxima(modes, trains, speeds: np.ndarray, points: np.ndarray, dt: floa
     speeds = np.ascontiguousarray(speeds, dtype=float)
     shape = (len(trains), speeds.size, phi_p.shape[1])
     max_w, max_a = np.empty(shape), np.empty(shape)
-    sweep(x, P, ax_off, ev, ev_off, speeds, omega, zeta, edges, beta, coeffs, group, phi_p, float(dt), float(tail),
-          max_w, max_a)
+    nb = max(1, int(block) if block else -(-256 // len(trains)))
+    for i0 in range(0, speeds.size, nb):
+        v = np.ascontiguousarray(speeds[i0:i0 + nb])
+        bw, ba = np.empty((shape[0], v.size, shape[2])), np.empty((shape[0], v.size, shape[2]))  # C-contiguous
+        sweep(x, P, ax_off, ev, ev_off, v, omega, zeta, edges, beta, coeffs, group, phi_p, float(dt), float(tail), bw, ba)
+        max_w[:, i0:i0 + v.size], max_a[:, i0:i0 + v.size] = bw, ba
+        if progress is not None:
+            progress(i0 + v.size, speeds.size)
     return max_w, max_a
 
 

@@ -12,6 +12,7 @@ sweep as one batch split across threads, and its maxima kept.  The EN 1991-2 qua
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -138,8 +139,8 @@ class SweepResult:
 
 
 def speed_sweep(modes: BeamModes, params: Any, trains: list[Train], speeds: np.ndarray, points: np.ndarray,
-                s: Sampling) -> SweepResult:
-    """Maxima of every passage over (train, speed, point), in one parallel batch.
+                s: Sampling, progress: Callable[[int, int], None] | None = None) -> SweepResult:
+    """Maxima of every passage over (train, speed, point), in parallel blocks of speeds.
 
     Parameters
     ----------
@@ -155,11 +156,13 @@ def speed_sweep(modes: BeamModes, params: Any, trains: list[Train], speeds: np.n
         [m], shape ``(n_points,)``.
     s
         Output sampling.
+    progress
+        ``progress(done, total)`` in speeds, after each block of passages.
     """
     from bridgesim.models.beam_passage import sweep_maxima
 
     pts = np.atleast_1d(np.asarray(points, dtype=float))
-    mw, ma = sweep_maxima(modes, trains, np.asarray(speeds, dtype=float), pts, s.dt, s.tail)
+    mw, ma = sweep_maxima(modes, trains, np.asarray(speeds, dtype=float), pts, s.dt, s.tail, progress)
     return SweepResult([t.name for t in trains], np.asarray(speeds, dtype=float), pts, mw, ma,
                        static_maxima(params, trains, pts))
 

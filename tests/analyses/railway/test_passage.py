@@ -140,3 +140,26 @@ def test_train_passage_reports_the_exit_time():
     r = train_passage(b, hslm_a("HSLM-A1"), 80.0, np.array([L / 2]), Sampling(1e-3, 0.2))
     assert r.exit_time == pytest.approx((397.525 + L) / 80.0)
     assert r.time[-1] >= r.exit_time + 0.2 - 1e-3
+
+
+def test_speed_blocks_change_no_bit_and_report_progress_between_them():
+    """The sweep runs in blocks of speeds so that a signal is served between them (a fuzzed sweep ignored SIGTERM
+    for minutes); every passage is independent, so any block size gives the same bits, and an interrupt raised
+    in the progress callback stops the sweep after one block."""
+    L = 20.0
+    b = beam_modes(BeamParameters(spans=(L,), bending_stiffness=4.0e10, mass_per_length=2.5e4, damping=0.01, modes=3))
+    trains = [hslm_a("HSLM-A1"), hslm_a("HSLM-A4")]
+    speeds = np.linspace(60.0, 90.0, 7)
+    pts = np.array([L / 2, L / 4])
+    whole = sweep_maxima(b, trains, speeds, pts, 2e-3, 0.2, block=speeds.size)
+    seen = []
+    blocks = sweep_maxima(b, trains, speeds, pts, 2e-3, 0.2, progress=lambda d, t: seen.append((d, t)), block=3)
+    for x, y in zip(whole, blocks):
+        np.testing.assert_array_equal(x, y)
+    assert seen == [(3, 7), (6, 7), (7, 7)]
+
+    def stop(done, total):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        sweep_maxima(b, trains, speeds, pts, 2e-3, 0.2, progress=stop, block=3)
