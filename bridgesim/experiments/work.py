@@ -106,6 +106,17 @@ def range_problems(exp: "Experiment") -> list[tuple[str, str]]:
             out.append(("model.bending_stiffness", f"with model.spans and model.mass_per_length it gives a first natural "
                         f"frequency f1 of {f}, out of the engineering range [{F1_RANGE[0]:g}, {F1_RANGE[1]:g}] Hz of a "
                         "bridge; check the units (EI in N m^2, mass in kg/m, spans in m)"))
+        elif exp.model.modes is not None:
+            # mode n of the continuous beam lies at or above the n-th frequency of its spans apart (slope continuity
+            # is a constraint on the decoupled spans: Rayleigh's interlacing), exactly so for one span
+            n = int(exp.model.modes)
+            lad = _ladder(f1, n)
+            fmax = RANGES[3].hi
+            if lad[-1] > fmax:
+                fit = sum(1 for f in lad if f <= fmax)
+                out.append(("model.modes", f"mode {n} lies at or above {lad[-1]:.4g} Hz, beyond the {fmax:g} Hz to which "
+                            f"beam modes of a deck mean anything (the range of model.max_frequency): use model.modes <= "
+                            f"{max(fit, 1)}, or model.max_frequency"))
     return out
 
 
@@ -215,7 +226,13 @@ def work_problems(w: Work, lim: Limits) -> list[tuple[str, str]]:
         return []
     which, _, limit = max(over, key=lambda o: o[1] / o[2])
     now_cost = (nbytes, seconds)[which]
-    blame = {k: now_cost / max(w.cost({**w.values, k: w.usual[k]})[which], 1e-300) for k in w.values if k in w.usual}
+    def relief(k: str) -> tuple[bool, float]:
+        """How much putting key k back to its usual value lowers the cost: (it becomes finite, the ratio)."""
+        after = w.cost({**w.values, k: w.usual[k]})[which]
+        ratio = now_cost / max(after, 1e-300)
+        return math.isfinite(after) and not math.isfinite(now_cost), ratio if ratio == ratio else 0.0
+
+    blame = {k: relief(k) for k in w.values if k in w.usual}
     key = max(blame, key=lambda k: blame[k]) if blame else next(iter(w.values))
     best, decreasing = _fits(w, key, lim)
     what = ", ".join(f"{v:.3g} {k}" for k, v in counts.items())
@@ -288,9 +305,12 @@ def check(exp: "Experiment", lim: Limits | None = None) -> list[tuple[str, str]]
         lim = lim or limits()
     except LimitError as exc:
         return [(exc.key, str(exc))]
+    import numpy as np
+
     try:
-        w = estimate(exp)
-        return work_problems(w, lim) if w is not None else []
+        with np.errstate(all="ignore"):  # a tiny speed or step overflows to inf: a cost too large, not a warning
+            w = estimate(exp)
+            return work_problems(w, lim) if w is not None else []
     except (ArithmeticError, ValueError):  # inputs the closed forms cannot take: the row's own check names them
         return []
 

@@ -283,3 +283,32 @@ def test_freeze_hands_the_planned_limits_to_the_workers(monkeypatch):
     assert os.environ["BRIDGESIM_MAX_TIME"] == "2h"  # a limit already given is kept
     assert limits().time == 7200.0
     monkeypatch.delenv("BRIDGESIM_MAX_MEMORY")
+
+
+def _validate_railway(sets: list[str]):
+    return load(RAIL, sets)
+
+
+def test_a_mode_count_beyond_the_2_khz_range_is_refused_naming_model_modes():
+    """200 modes of a 10 m span reach 444 kHz (n^2 f1): the run hung past 30 s in the fuzz; one span's modes are
+    exactly n^2 f1 (f1 = 11.1 Hz here), so 13 modes (1.88 kHz) is the most that fits under 2 kHz."""
+    import math
+
+    from bridgesim.experiments.work import check as work_check
+
+    f1 = math.pi / (2 * 10.0**2) * math.sqrt(5.0e9 / 1.0e4)
+    assert 13**2 * f1 <= 2000.0 < 14**2 * f1
+    exp = _validate_railway(["model.spans=[10.0]", "model.bending_stiffness=5.0e9", "model.mass_per_length=1.0e4",
+                             "model.modes=200"])
+    (problem,) = work_check(exp, LIMITS)
+    assert problem[0] == "model.modes" and "model.modes <= 13" in problem[1]
+    assert work_check(_validate_railway(["model.spans=[10.0]", "model.bending_stiffness=5.0e9",
+                                         "model.mass_per_length=1.0e4", "model.modes=13"]), LIMITS) == []
+
+
+def test_a_vanishing_speed_is_refused_naming_load_speed_without_numpy_warnings(recwarn):
+    from bridgesim.experiments.work import check as work_check
+
+    (problem,) = work_check(load(CONFIGS / "road_passage.yaml", ["load.speed=5.0e-324"]), LIMITS)
+    assert problem[0] == "load.speed"
+    assert not [w for w in recwarn if issubclass(w.category, RuntimeWarning)]

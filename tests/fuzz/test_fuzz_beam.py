@@ -215,7 +215,9 @@ def roughness(draw, length: float, approach: float) -> tuple[dict, dict[str, byt
     if kind in ("bump", "ramp"):
         return {"kind": kind, "height": draw(num(-0.03, 0.03)), "length": draw(num(0.5, 3.0)),
                 "position": draw(num(0.0, length))}, {}
-    xs, zs = _road_csv(draw, -approach - 5.0, length + 5.0)
+    # a valid file covers every wheel: from the approach start minus the longest vehicle (a convoy of a truck_5axle,
+    # a 20 m gap and a lead vehicle: under 60 m) to the deck's end plus that length
+    xs, zs = _road_csv(draw, -approach - 60.0, length + 60.0)
     return {"kind": "csv", "path": f"{CASE}/road.csv"}, {"road.csv": ("x,z\n" + "\n".join(_rows(xs, zs)) + "\n").encode()}
 
 
