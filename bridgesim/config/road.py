@@ -12,7 +12,7 @@ from typing import Annotated, Literal
 
 from pydantic import ConfigDict, Field, field_validator, model_validator
 
-from bridgesim.config.base import AnalysisSection, Range, Section
+from bridgesim.config.base import AnalysisSection, KeyedValueError, Range, Section
 
 # --- vehicles ---------------------------------------------------------------------------------
 
@@ -219,6 +219,8 @@ class VbiMonteCarlo(_Stepping):
 
     @model_validator(mode="after")
     def _positive(self) -> "VbiMonteCarlo":
-        if min(self.speeds.start, self.speeds.stop) <= 0:
-            raise ValueError("speeds must be positive [m/s]")
+        for end in ("start", "stop"):
+            if getattr(self.speeds, end) <= 0:
+                raise KeyedValueError(f"speeds.{end}", f"vehicle speeds must be positive [m/s] (got "
+                                      f"{getattr(self.speeds, end):g})")
         return self

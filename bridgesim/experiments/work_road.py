@@ -89,12 +89,15 @@ def road(exp: "Experiment") -> Work | None:
     for key, given in (("analysis.dt", a.dt), ("analysis.approach_dt", a.approach_dt)):
         if given is not None:
             vals[key] = float(given)
+    if w_v > 0:  # the vehicle's stiffest mode sets the step: a suspension of 1e14 N/m is to blame, not the deck
+        vals["load.vehicle"], usual["load.vehicle"] = w_v, min(w_v, 2 * math.pi * 30.0)
 
     def limits(v: dict[str, float], s: float) -> float:
         """min(0.25/omega_veh, 1/(10 v n_max)) [s] at speed s (inf on a smooth road under a force)."""
         dx = v["load.profile_spacing"]
         n_max = r.band[1] if iso else 2.0 / r.length if r.kind in ("bump", "ramp") else 1 / (4 * dx) if r.kind == "csv" else 0.0
-        return min(0.25 / w_v if w_v > 0 else math.inf, 1 / (10 * s * n_max) if n_max > 0 else math.inf)
+        wv = v.get("load.vehicle", 0.0)
+        return min(0.25 / wv if wv > 0 else math.inf, 1 / (10 * s * n_max) if n_max > 0 else math.inf)
 
     def steps(v: dict[str, float], f_top: float, s: float) -> tuple[float, float]:
         """(dt, approach_dt) [s] at speed s: given, or the defaults of bridgesim.analyses.road.study.step_sizes."""
@@ -134,6 +137,7 @@ def road(exp: "Experiment") -> Work | None:
 
     return Work(vals, usual, cost, units={"load.approach": "m", "load.profile_spacing": "m", "analysis.free_vibration": "s",
                                           "model.max_frequency": "Hz", "load.speed": "m/s", "analysis.dt": "s",
-                                          "analysis.approach_dt": "s"},
+                                          "analysis.approach_dt": "s",
+                                          "load.vehicle": "rad/s (its highest natural frequency; soften or lighten it)"},
                 integer=frozenset({"analysis.realisations", "analysis.speeds.num", "model.modes"}),
                 resolved=frozenset({"model.max_frequency"} if exp.model.max_frequency is None else ()))

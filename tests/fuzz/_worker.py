@@ -23,6 +23,9 @@ def _cap_memory() -> None:
     limit = int(os.environ.get("BRIDGESIM_FUZZ_MAX_AS", str(6 * 2**30)))
     if limit > 0:
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+        # the work bounds must refuse what the cap would kill: a third of the cap for the arrays the runs
+        # allocate (the interpreter, numba and the libraries take about 1 GiB of address space)
+        os.environ.setdefault("BRIDGESIM_MAX_MEMORY", str(limit // 3))
 
 
 def _invoke(app, argv: list[str]) -> dict:

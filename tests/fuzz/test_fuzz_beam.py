@@ -445,7 +445,7 @@ def _damage(draw, rows: list[str], header: str, target: str, damage: str) -> byt
         return text(rows)
     if damage == "negative_load":
         x, y = rows[i].split(",")
-        rows[i] = f"{x},-{y}"
+        rows[i] = f"{x},{-abs(float(y)) or -1.0:.6g}"  # negative, never "--y"
         return text(rows)
     if damage == "zero_loads":
         return text([f"{r.split(',')[0]},0.0" for r in rows])
