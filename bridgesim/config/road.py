@@ -62,7 +62,8 @@ class QuarterCarVehicle(Section):
 class HalfCarAxle(Section):
     """One axle of a half car."""
 
-    position: float = Field(description="distance of the axle ahead of the body's centre of mass [m] (behind: negative)")
+    position: float = Field(ge=-50.0, le=50.0, description="distance of the axle ahead of the body's centre of mass [m] "
+                            "(behind: negative); within +-50 m, the half length of any road vehicle")
     suspension_stiffness: float = Field(gt=0, description="[N/m]")
     suspension_damping: float = Field(0.0, ge=0, description="[N s/m]")
     axle_mass: float = Field(gt=0, description="[kg]")

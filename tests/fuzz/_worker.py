@@ -26,6 +26,10 @@ def _cap_memory() -> None:
         # the work bounds must refuse what the cap would kill: a third of the cap for the arrays the runs
         # allocate (the interpreter, numba and the libraries take about 1 GiB of address space)
         os.environ.setdefault("BRIDGESIM_MAX_MEMORY", str(limit // 3))
+    # likewise a run the hang detector would interrupt must be refused first: the estimates are on the fast side,
+    # real runs took 1-4x them, so a quarter of the hang bound
+    hang = float(os.environ.get("BRIDGESIM_FUZZ_HANG_S", "30"))
+    os.environ.setdefault("BRIDGESIM_MAX_TIME", f"{hang / 4:g}s")
 
 
 def _invoke(app, argv: list[str]) -> dict:
