@@ -14,8 +14,9 @@ The rules, in the order they are checked:
   ``header="required"``); a header names every declared column, in order, by its name and units, written
   ``x_m``, ``x [m]``, ``x (m)``, ``x/m`` or just ``x`` (case and spaces do not matter; a column may declare
   aliases): ``P_kN`` where ``P_N`` is declared is refused rather than read as newtons;
-* every data row holds at least the declared columns (further columns are ignored) and each of their
-  cells is a finite number read by :func:`float` (``nan``, ``inf`` and text are refused);
+* every data row holds the declared columns, no more (a further column would be data the run ignores:
+  refused, unless the input declares ``extra_columns``), and each of their cells is a finite number read by
+  :func:`float` (``nan``, ``inf`` and text are refused);
 * each column's bounds (``minimum``, ``maximum``) and order (``increasing``: strictly, ``non-decreasing``);
 * at least ``min_rows`` and at most ``max_rows`` data rows (default 100 000); reading stops at the first
   row past the limit, so that a file of a million rows is refused in the time it takes to count them.
@@ -122,6 +123,8 @@ class TableSpec:
     max_bytes : int
         Largest file [bytes].
     header : {"optional", "required"}
+    extra_columns : bool
+        Whether rows may hold columns beyond the declared ones (ignored); False refuses them.
     """
 
     what: str
@@ -130,6 +133,7 @@ class TableSpec:
     max_rows: int = MAX_ROWS
     max_bytes: int = MAX_BYTES
     header: Literal["optional", "required"] = "optional"
+    extra_columns: bool = False
 
     @property
     def header_line(self) -> str:
@@ -249,8 +253,10 @@ def read_table(path: str | Path, spec: TableSpec, key: str) -> Table:
             if len(data) >= spec.max_rows:
                 raise fail(f"has more than {spec.max_rows} data rows, the limit of a {spec.what} file; "
                            "thin or cut the file", row)
-            if len(cells) < len(cols):
-                raise fail(f"has {len(cells)} column(s), expected {len(cols)} ({spec.header_line})", row)
+            if len(cells) < len(cols) or (len(cells) > len(cols) and not spec.extra_columns):
+                raise fail(f"has {len(cells)} column(s), expected {len(cols)} ({spec.header_line})"
+                           + ("; a column this input does not read is refused, not ignored" if len(cells) > len(cols)
+                              else ""), row)
             vals: list[float] = []
             for j, col in enumerate(cols):
                 try:

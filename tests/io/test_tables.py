@@ -29,11 +29,22 @@ def _error(tmp_path, text, spec=SPEC):
 
 @pytest.mark.parametrize("header", ["x_m,z_m", "x [m], z [m]", "X (m),R (m)", "x,z", "x/m,z/m", ""])
 def test_a_header_naming_the_columns_and_units_or_none_is_read(tmp_path, header):
-    body = "# measured 2026\n0,0.001\n\n1.5,0.002\n3.0,-0.001,extra\n"
+    body = "# measured 2026\n0,0.001\n\n1.5,0.002\n3.0,-0.001\n"
     t = read_table(_write(tmp_path, (header + "\n" if header else "") + body), SPEC, "k")
     np.testing.assert_array_equal(t["x"], [0.0, 1.5, 3.0])
     np.testing.assert_array_equal(t["z"], [0.001, 0.002, -0.001])
     assert len(t) == 3 and t.rows[-1] == (6 if header else 5)
+
+
+def test_a_column_the_input_does_not_read_is_refused_not_ignored(tmp_path):
+    """A third cell on one row is data the run would silently ignore (a damaged row, or a shifted column)."""
+    text = "x_m,z_m\n0,0.001\n1.5,0.002,7\n3.0,-0.001\n"
+    detail = _error(tmp_path, text)
+    assert "row 3" in detail and "has 3 column(s), expected 2" in detail and "refused, not ignored" in detail
+    import dataclasses
+
+    t = read_table(_write(tmp_path, text), dataclasses.replace(SPEC, extra_columns=True), "k")
+    np.testing.assert_array_equal(t["z"], [0.001, 0.002, -0.001])
 
 
 def test_a_utf8_byte_order_mark_is_allowed(tmp_path):
