@@ -28,7 +28,7 @@ if os.path.basename(_argv0) == "bridgesim" or _argv0.endswith(os.path.join("brid
     signal.signal(signal.SIGTERM, _early_exit)
 
 from pathlib import Path  # noqa: E402
-from typing import Annotated, NoReturn, Optional  # noqa: E402
+from typing import Annotated, Any, NoReturn, Optional  # noqa: E402
 
 import typer  # noqa: E402
 
@@ -96,8 +96,42 @@ def _check_physics(config: Path, exp) -> None:
         _bad_input([f"{config}: {k}: {m}" for k, m in problems])
 
 
+#: "interrupted" once a SIGTERM was turned into a KeyboardInterrupt, "cleaning" once one was caught
+_INTERRUPT = ""
+
+
 def _on_sigterm(signum: int, frame: object) -> None:
+    global _INTERRUPT
+    _INTERRUPT = _INTERRUPT or "interrupted"
     raise KeyboardInterrupt
+
+
+def _cleaning() -> None:
+    """Mark that an interrupt was caught and its cleaning runs (a lost one must no longer be sent again)."""
+    global _INTERRUPT
+    _INTERRUPT = "cleaning"
+
+
+def _resend_if_lost() -> None:
+    if _INTERRUPT == "interrupted":  # nothing caught it: the interrupt was lost where it landed
+        os.kill(os.getpid(), signal.SIGTERM)
+
+
+def _unraisable(unraisable: Any) -> None:
+    """The hook for exceptions Python cannot raise (in a finaliser or a C callback).
+
+    The KeyboardInterrupt of a SIGTERM can land in such a place: Python would print a traceback and drop it.
+    It is sent again from a short timer instead, unless by then an interrupt was caught and its cleaning runs.
+    Other exceptions of such places after an interrupt are the debris of the work it cut short: not printed.
+    """
+    if _INTERRUPT and issubclass(unraisable.exc_type, KeyboardInterrupt):
+        import threading
+
+        threading.Timer(0.05, _resend_if_lost).start()
+        return
+    if _INTERRUPT:  # the debris of work the interrupt cut short (e.g. a numba compile): not a traceback to show
+        return
+    sys.__unraisablehook__(unraisable)
 
 
 def _progress():
@@ -135,6 +169,7 @@ def run(
     except (RunLocked, OutputUnusable) as exc:
         _bad_input([str(exc)])
     except KeyboardInterrupt:
+        _cleaning()
         _err("interrupted: no run.h5 was written")
         raise typer.Exit(130) from None
     for m in outcome.messages:
@@ -205,6 +240,7 @@ def sweep(
     except (SweepLocked, OutputUnusable) as exc:
         _bad_input([str(exc)])
     except KeyboardInterrupt:
+        _cleaning()
         _err(f"interrupted: finished points are kept and listed in {directory / 'manifest.jsonl'}; "
              "no partial run.h5 was left")
         raise typer.Exit(130) from None
@@ -347,6 +383,7 @@ def report(
     except CatalogueError as exc:
         _bad_input(str(exc).splitlines())
     except KeyboardInterrupt:
+        _cleaning()
         _err("interrupted: completed runs are kept; no report was written")
         raise typer.Exit(130) from None
     n = rep.counts()
@@ -388,6 +425,7 @@ def main() -> None:
         # outside run and sweep (which turn SIGTERM into KeyboardInterrupt to clean up) nothing needs cleaning:
         # exit 130 at once, never through an uncaught KeyboardInterrupt (which Python makes a death by SIGINT)
         signal.signal(signal.SIGTERM, _early_exit)
+        sys.unraisablehook = _unraisable
         for stream in (sys.stdout, sys.stderr):  # a damaged file's text must not crash the printing of it
             if hasattr(stream, "reconfigure"):
                 stream.reconfigure(errors="backslashreplace")
@@ -395,6 +433,7 @@ def main() -> None:
             signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
         app()
     except KeyboardInterrupt:
+        _cleaning()
         signal.signal(signal.SIGTERM, _early_exit)
         signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C while leaving changes nothing
         _err("interrupted")

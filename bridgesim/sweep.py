@@ -269,13 +269,17 @@ def _worker_unraisable(unraisable: Any) -> None:
 
     The interrupt of :func:`_worker_sigterm` can land inside such a callback, numba's compiler
     hooks on a cold cache for one: Python would print its traceback and drop it.  It is sent
-    again from a short timer instead, so that it is raised where it can stop the point.
+    again from a short timer instead, so that it is raised where it can stop the point.  Once the point is
+    stopping, the other exceptions of such callbacks are the debris of the compile it cut short (llvmlite's
+    "object compilation notification for unknown module"): they are not printed.
     """
     if _STOPPING and issubclass(unraisable.exc_type, KeyboardInterrupt):
         import signal
         import threading
 
         threading.Timer(0.05, os.kill, (os.getpid(), signal.SIGTERM)).start()
+        return
+    if _STOPPING:  # the debris of a compile the interrupt cut short (llvmlite: "notification for unknown module")
         return
     sys.__unraisablehook__(unraisable)
 
