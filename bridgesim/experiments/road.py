@@ -23,7 +23,16 @@ from bridgesim.result import Result
 from bridgesim.solvers.stability import RK4_IMAGINARY_LIMIT
 
 
-def _vehicle(spec, gravity: float):
+def vehicle_of(spec, gravity: float):
+    """The :class:`~bridgesim.loads.vehicles.Vehicle` of one ``load.vehicle`` (or convoy) spec.
+
+    Parameters
+    ----------
+    spec
+        The vehicle section (one of the ``VehicleSpec`` kinds of :mod:`bridgesim.config.road`).
+    gravity
+        g [m s-2], for a moving force given by its mass.
+    """
     from bridgesim.loads import vehicles as V
 
     k = spec.kind
@@ -106,7 +115,7 @@ def study(exp: Experiment):
             modes = beam_modes(exp.model)
     except ValueError as exc:  # BeamModesError names its key (model.spans)
         raise ExperimentError(getattr(exc, "key", "model"), str(exc)) from None
-    vehicles = [_vehicle(ld.vehicle, ld.gravity)] + [_vehicle(m.vehicle, ld.gravity) for m in ld.convoy]
+    vehicles = [vehicle_of(ld.vehicle, ld.gravity)] + [vehicle_of(m.vehicle, ld.gravity) for m in ld.convoy]
     for i, v in enumerate(vehicles):
         _standing(v, "load.vehicle" if i == 0 else f"load.convoy.{i - 1}.vehicle", ld.gravity)
     veh = convoy(vehicles, [m.spacing for m in ld.convoy])

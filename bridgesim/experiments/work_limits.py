@@ -25,6 +25,16 @@ _UNITS = {"": 1, "b": 1, "k": 1e3, "kb": 1e3, "m": 1e6, "mb": 1e6, "g": 1e9, "gb
 _SECONDS = {"": 1, "s": 1, "m": 60, "min": 60, "h": 3600, "d": 86400}
 
 
+def _parse(text: str, units: dict[str, float], what: str, example: str) -> float:
+    m = re.fullmatch(r"\s*([0-9.]+(?:e[+-]?[0-9]+)?)\s*([a-z]*)\s*", str(text).lower())
+    if not m or m.group(2) not in units:
+        raise ValueError(f"{text!r} is not a {what}; give {example}")
+    v = float(m.group(1)) * units[m.group(2)]
+    if not 0 < v < math.inf:
+        raise ValueError(f"{text!r} must be a positive {what}")
+    return v
+
+
 def parse_bytes(text: str) -> float:
     """A memory size: bytes (``4e9``) or with a unit (``4GiB``, ``500MB``, ``2G``) [B].
 
@@ -33,13 +43,7 @@ def parse_bytes(text: str) -> float:
     ValueError
         If the text is not a positive size.
     """
-    m = re.fullmatch(r"\s*([0-9.]+(?:e[+-]?[0-9]+)?)\s*([a-z]*)\s*", str(text).lower())
-    if not m or m.group(2) not in _UNITS:
-        raise ValueError(f"{text!r} is not a memory size; give bytes or a unit, e.g. 4GiB, 500MB, 8e9")
-    v = float(m.group(1)) * _UNITS[m.group(2)]
-    if not 0 < v < math.inf:
-        raise ValueError(f"{text!r} must be a positive memory size")
-    return v
+    return _parse(text, _UNITS, "memory size", "bytes or a unit, e.g. 4GiB, 500MB, 8e9")
 
 
 def parse_seconds(text: str) -> float:
@@ -50,13 +54,7 @@ def parse_seconds(text: str) -> float:
     ValueError
         If the text is not a positive duration.
     """
-    m = re.fullmatch(r"\s*([0-9.]+(?:e[+-]?[0-9]+)?)\s*([a-z]*)\s*", str(text).lower())
-    if not m or m.group(2) not in _SECONDS:
-        raise ValueError(f"{text!r} is not a duration; give seconds or a unit, e.g. 90s, 30m, 2h, 1d")
-    v = float(m.group(1)) * _SECONDS[m.group(2)]
-    if not 0 < v < math.inf:
-        raise ValueError(f"{text!r} must be a positive duration")
-    return v
+    return _parse(text, _SECONDS, "duration", "seconds or a unit, e.g. 90s, 30m, 2h, 1d")
 
 
 def available_memory() -> float:

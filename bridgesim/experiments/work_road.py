@@ -28,34 +28,16 @@ if TYPE_CHECKING:
     from bridgesim.config import Experiment
 
 
-def _vehicle(spec, gravity: float):
-    """The :class:`~bridgesim.loads.vehicles.Vehicle` of a ``load.vehicle`` spec (no bridge needed)."""
-    from bridgesim.loads import vehicles as V
-
-    k = spec.kind
-    if k in ("moving_force", "moving_mass"):
-        return V.moving_mass(1.0) if k == "moving_mass" else V.moving_force(1.0)
-    if k == "sprung_mass":
-        return V.sprung_mass(spec.mass, spec.stiffness, spec.damping)
-    if k == "quarter_car":
-        return V.quarter_car(spec.body_mass, spec.suspension_stiffness, spec.suspension_damping, spec.axle_mass,
-                             spec.tyre_stiffness, spec.tyre_damping)
-    if k == "half_car":
-        return V.half_car(spec.body_mass, spec.pitch_inertia, [(x.position, x.suspension_stiffness, x.suspension_damping,
-                                                                x.axle_mass, x.tyre_stiffness, x.tyre_damping)
-                                                               for x in spec.axles])
-    return V.truck_2axle() if k == "truck_2axle" else V.truck_5axle()
-
-
 def road(exp: "Experiment") -> Work | None:
     """Modes, deck and approach steps, profile samples, speeds and realisations of the road rows."""
+    from bridgesim.experiments.road import vehicle_of
     from bridgesim.loads.vehicles import convoy
 
     a, ld = exp.analysis, exp.load
     if ld.kind != "vehicle":
         return None
     try:
-        vehs = [_vehicle(ld.vehicle, ld.gravity)] + [_vehicle(c.vehicle, ld.gravity) for c in ld.convoy]
+        vehs = [vehicle_of(ld.vehicle, ld.gravity)] + [vehicle_of(c.vehicle, ld.gravity) for c in ld.convoy]
         veh = convoy(vehs, [c.spacing for c in ld.convoy])
         w_v = float(np.max(veh.natural_frequencies())) if veh.n_dof else 0.0
     except (ValueError, np.linalg.LinAlgError):

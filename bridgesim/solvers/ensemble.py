@@ -58,7 +58,6 @@ cached in its own module.
 
 from __future__ import annotations
 
-import hashlib
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Literal
@@ -437,12 +436,9 @@ def _get_kernel():
     if _KERNEL is None:
         import bridgesim.fastmath as _fastmath_mod
         import bridgesim.solvers._rng as _rng_mod
+        from bridgesim.solvers.cache_token import source_token
 
-        h = hashlib.sha256()
-        for mod in (_rng_mod, _fastmath_mod):
-            with open(mod.__file__, "rb") as fh:
-                h.update(fh.read())
-        token = int.from_bytes(h.digest()[:7], "little")
+        token = source_token(_rng_mod, _fastmath_mod)
         _KERNEL = njit(_KERNEL_SIG, parallel=True, cache=True, error_model="numpy")(
             _make_kernel_py(token)
         )

@@ -58,7 +58,6 @@ s_v : first grid index at or after the arrival (``start``); lead = s_v h - t_v i
 
 from __future__ import annotations
 
-import hashlib
 import math
 
 import numpy as np
@@ -228,12 +227,9 @@ def _get_kernel():
     if _KERNEL is None:
         import bridgesim.fastmath as _fastmath_mod
         import bridgesim.solvers.pcg64 as _pcg_mod
+        from bridgesim.solvers.cache_token import source_token
 
-        h = hashlib.sha256()
-        for mod in (_pcg_mod, _fastmath_mod):
-            with open(mod.__file__, "rb") as fh:
-                h.update(fh.read())
-        token = int.from_bytes(h.digest()[:7], "little")
+        token = source_token(_pcg_mod, _fastmath_mod)
         _KERNEL = njit(parallel=True, cache=True, error_model="numpy", nogil=True)(_make_kernel_py(token))
     return _KERNEL
 
