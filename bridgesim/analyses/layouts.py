@@ -678,10 +678,9 @@ def envelope(r: Any, a: Any, *, dt: float, modes: Any, messages: Sequence[str] =
         "Phi_3": _scalar(a.Phi_3, "dynamic factor Phi_3 (EN 1991-2 Eq. (6.5))"),
         **mvars,
     }
-    code = {"required": 1, "not required": 0}.get(a.verdict, -1)
     attrs = {"method": "exact modal integration between axle events (bridgesim.models.beam_passage)",
              "output_time_step": dt, "determinant_length": a.L_phi, "n0": a.n0,
-             "dynamic_analysis_required": code, "dynamic_analysis_verdict": str(a.verdict),
+             "dynamic_analysis_required": a.verdict_code, "dynamic_analysis_verdict": str(a.verdict),
              "dynamic_analysis_reason": a.reason, "track": a.track,
              "governing_train": str(gov["train"]), "governing_speed": float(gov["speed"]),
              "governing_point": float(gov["point"]), "governing_acceleration": float(gov["acceleration"]),

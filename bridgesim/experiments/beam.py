@@ -36,8 +36,7 @@ def _modes(exp: "Experiment"):
     key = json.dumps({k: getattr(m, k) for k in ("spans", "bending_stiffness", "mass_per_length", "damping",
                                                  "bridge_type", "vbi_damping", "modes", "max_frequency")})
     try:
-        with np.errstate(all="ignore"):  # a failed root search is reported below in one line, not as numpy warnings
-            return _modes_cached(key)
+        return _modes_cached(key)
     except RuntimeError as exc:  # the modes of this span layout could not be found
         raise ExperimentError("model.spans", f"{exc}: the modes of spans {m.spans} m could not be computed; "
                               "change model.spans (or model.modes)") from None

@@ -111,8 +111,7 @@ def study(exp: Experiment):
     if ld.kind != "vehicle":
         raise ExperimentError("load.kind", "road analyses need load.kind: vehicle (with load.vehicle)")
     try:
-        with np.errstate(all="ignore"):  # a failed root search is reported in one line, not as numpy warnings
-            modes = beam_modes(exp.model)
+        modes = beam_modes(exp.model)
     except ValueError as exc:  # BeamModesError names its key (model.spans)
         raise ExperimentError(getattr(exc, "key", "model"), str(exc)) from None
     vehicles = [vehicle_of(ld.vehicle, ld.gravity)] + [vehicle_of(m.vehicle, ld.gravity) for m in ld.convoy]

@@ -91,7 +91,7 @@ def range_problems(exp: "Experiment") -> list[tuple[str, str]]:
             # is a constraint on the decoupled spans: Rayleigh's interlacing), exactly so for one span
             n = int(exp.model.modes)
             lad = _ladder(f1, n)
-            fmax = RANGES[3].hi
+            fmax = next(b.hi for b in RANGES if b.key == "model.max_frequency")
             if lad[-1] > fmax:
                 fit = sum(1 for f in lad if f <= fmax)
                 out.append(("model.modes", f"mode {n} lies at or above {lad[-1]:.4g} Hz, beyond the {fmax:g} Hz to which "

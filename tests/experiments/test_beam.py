@@ -286,11 +286,14 @@ def test_cli_refuses_a_bad_key_in_one_line_and_leaves_no_run_folder(tmp_path):
 def test_modes_that_cannot_be_found_name_model_spans_in_one_line_without_numpy_warnings(monkeypatch, recwarn):
     import bridgesim.models.beam as beam
 
-    def fails(params):
+    def fails(L, EI, m, n):
         np.array([1.0]) / np.array([0.0])  # what the determinant of a degenerate layout does on the way
         raise RuntimeError("continuous beam: mode 1 could not be bracketed near beta = 0 1/m")
 
-    monkeypatch.setattr(beam, "beam_modes", fails)
+    import bridgesim.experiments.beam as glue
+
+    monkeypatch.setattr(beam, "_continuous_wavenumbers", fails)
+    glue._modes_cached.cache_clear()  # a layout solved by an earlier test must be sought again
     # spans inside the engineering range (bridgesim.experiments.work), so that the modes are sought
     exp = _exp({"kind": "speed_sweep", "line_speed": 80.0}, model={**MODEL, "spans": [0.5, 100.0], "modes": 7})
     (problem,) = check(exp)

@@ -68,6 +68,11 @@ class Assessment:
     reason: str
     messages: list[str] = field(default_factory=list)
 
+    @property
+    def verdict_code(self) -> int:
+        """The 6.4.4 verdict as a number: 1 required, 0 not required, -1 not assessed."""
+        return {en1991.REQUIRED: 1, en1991.NOT_REQUIRED: 0}.get(self.verdict, -1)
+
 
 def assess(r: SweepResult, *, spans: Sequence[float], n0: float, L_phi: float, track: str, maintenance: str,
            line_speed: float | None) -> Assessment:
